@@ -1,5 +1,7 @@
 #include "meshio/gnuplot.hpp"
 
+#include "meshio/atomic_file.hpp"
+
 #include <fmt/format.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -72,7 +74,10 @@ std::string script(const Figure& f, const std::string& out) {
     if (kept == 0)
       throw std::runtime_error(fmt::format("plot '{}': series '{}' has no finite point", f.title,
                                            s.title));
-    const std::string colour = s.colour.empty() ? "" : " lc rgb " + quoted(s.colour);
+    // A band and its line share one colour: gnuplot would give each plot element its own.
+    static constexpr const char* kPalette[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e",
+                                               "#9467bd", "#8c564b", "#e377c2", "#17becf"};
+    const std::string colour = " lc rgb " + quoted(s.colour.empty() ? kPalette[i % 8] : s.colour);
     if (!s.y_low.empty())
       bands.push_back(fmt::format("$D{} using 1:3:4 with filledcurves fs transparent solid 0.25 "
                                   "noborder{} notitle", i, colour));
@@ -135,22 +140,9 @@ std::string render_svg(const Figure& figure) {
 
 void write_svg(const Figure& figure, const std::string& path) {
   const std::string svg = render_svg(figure);
-  const std::string tmp = path + ".partial";
-  {
-    std::ofstream os(tmp, std::ios::binary | std::ios::trunc);
-    os << svg;
-    os.flush();
-    if (!os) {
-      std::filesystem::remove(tmp);
-      throw std::runtime_error("cannot write " + path);
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp);
-    throw std::runtime_error("cannot write " + path + ": " + ec.message());
-  }
+  AtomicFile out(path);
+  out.write(svg);
+  out.commit();
 }
 
 }  // namespace wvbi::plot

@@ -196,7 +196,7 @@ BOOST_AUTO_TEST_CASE(aero_file_round_trip_and_schema_check) {
     read_aero_file((scratch() / "other.h5").string());
     BOOST_FAIL("expected an error");
   } catch (const std::runtime_error& e) {
-    BOOST_TEST(contains(e.what(), "other.h5: not a valid aero file"));
+    BOOST_TEST(contains(e.what(), "other.h5: not a wvbi-aero file"));
   }
   // Non-finite values are never written.
   AeroModel bad = c.model;

@@ -95,7 +95,7 @@ BOOST_AUTO_TEST_CASE(schema_is_checked_on_read) {
   BOOST_TEST(other.find("a wvbi-test-format file, expected wvbi-other-format") != std::string::npos);
   const std::string older = message({"wvbi-test-format", 3});
   BOOST_TEST_MESSAGE(older);
-  BOOST_TEST(older.find("layout version 2, this wvbi reads version 3") != std::string::npos);
+  BOOST_TEST(older.find("schema version 2, this wvbi reads version 3") != std::string::npos);
   fs::remove(p);
 }
 

@@ -13,7 +13,7 @@
 
 #include "wind_test_util.hpp"
 #include "wvbi/wind/envelope_ldlt.hpp"
-#include "wvbi/wind/phases.hpp"
+#include "meshio/random_phases.hpp"
 #include "wvbi/wind/wind_check.hpp"
 #include "wvbi/wind/wind_generator.hpp"
 #include "wvbi/wind/wind_h5.hpp"

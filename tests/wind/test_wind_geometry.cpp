@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "wind_test_util.hpp"
-#include "wvbi/wind/phases.hpp"
+#include "meshio/random_phases.hpp"
 #include "wvbi/wind/site_model.hpp"
 
 using namespace wvbi;

@@ -12,7 +12,7 @@ wvbi_add_test(test_pipeline LABELS unit
 add_executable(wvbi_test_driver pipeline_driver.cpp)
 target_link_libraries(wvbi_test_driver PRIVATE wvbi_test_stages wvbi_cli)
 wvbi_target_defaults(wvbi_test_driver)
-foreach(t resume mpi slurm)
+foreach(t resume store mpi slurm)
   wvbi_add_test(test_pipeline_${t} LABELS integration TIMEOUT 120
     SOURCES test_pipeline_${t}.cpp LIBS wvbi_test_stages)
   target_compile_definitions(test_pipeline_${t} PRIVATE
@@ -31,3 +31,6 @@ add_dependencies(test_python_examples wvbi)
 # Every documented key of every stage kind changes the task key (issue 9): the docs' key tables
 # against tests/data/stage_params/<kind>/*.yaml.
 wvbi_add_test(test_task_keys LABELS unit SOURCES test_task_keys.cpp LIBS workflows)
+# Output paths and write faults of the stand-alone commands (issue 10).
+wvbi_add_test(test_output_paths LABELS integration SOURCES test_output_paths.cpp LIBS workflows)
+add_dependencies(test_output_paths wvbi)

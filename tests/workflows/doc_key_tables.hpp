@@ -70,7 +70,9 @@ inline std::vector<DocKey> documented_keys(const std::filesystem::path& doc) {
   std::string line;
   int default_col = -1;
   bool in_table = false;
-  static const std::regex key_re("^[A-Za-z_][A-Za-z0-9_]*(\\.[A-Za-z_][A-Za-z0-9_]*)*$");
+  // Dotted paths; `name[]` stands for an element of the list `name` (e.g. `sections[].B_m`).
+  static const std::regex key_re(
+      "^[A-Za-z_][A-Za-z0-9_]*(\\[\\])?(\\.[A-Za-z_][A-Za-z0-9_]*(\\[\\])?)*$");
   for (int n = 1; std::getline(in, line); ++n) {
     if (line.rfind("|", 0) != 0) {
       in_table = false;

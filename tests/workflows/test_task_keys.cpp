@@ -72,7 +72,10 @@ std::vector<std::string> split_path(const std::string& key) {
 // moved with reset(): yaml-cpp's Node::operator= would overwrite the node referred to.
 YAML::Node find(const YAML::Node& root, const std::vector<std::string>& path) {
   YAML::Node n = root;
-  for (const auto& p : path) {
+  for (const auto& segment : path) {
+    // `name[]`: the first element of the list `name` (docs write list-element keys so).
+    const bool element = segment.size() > 2 && segment.ends_with("[]");
+    const std::string p = element ? segment.substr(0, segment.size() - 2) : segment;
     if (!n.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
     bool found = false;
     for (const auto& kv : n)
@@ -82,18 +85,34 @@ YAML::Node find(const YAML::Node& root, const std::vector<std::string>& path) {
         break;
       }
     if (!found) return YAML::Node(YAML::NodeType::Undefined);
+    if (element) {
+      if (!n.IsSequence() || n.size() == 0) return YAML::Node(YAML::NodeType::Undefined);
+      YAML::Node first = n[0];
+      n.reset(first);
+    }
   }
   return n;
 }
 
-void set_path(YAML::Node root, const std::vector<std::string>& path, const YAML::Node& value) {
+// Sets the value at `path`, creating missing mappings; a `name[]` segment enters the first
+// element of an existing list (returns false where there is none).
+bool set_path(YAML::Node root, const std::vector<std::string>& path, const YAML::Node& value) {
   YAML::Node n = root;
   for (std::size_t i = 0; i + 1 < path.size(); ++i) {
-    if (!n[path[i]] || !n[path[i]].IsMap()) n[path[i]] = YAML::Node(YAML::NodeType::Map);
-    YAML::Node child = n[path[i]];
+    const std::string& segment = path[i];
+    if (segment.size() > 2 && segment.ends_with("[]")) {
+      const std::string name = segment.substr(0, segment.size() - 2);
+      if (!n[name] || !n[name].IsSequence() || n[name].size() == 0) return false;
+      YAML::Node first = n[name][0];
+      n.reset(first);
+      continue;
+    }
+    if (!n[segment] || !n[segment].IsMap()) n[segment] = YAML::Node(YAML::NodeType::Map);
+    YAML::Node child = n[segment];
     n.reset(child);
   }
   n[path.back()] = value;
+  return true;
 }
 
 void leaves(YAML::Node n, std::vector<YAML::Node>& out) {
@@ -140,9 +159,15 @@ std::vector<std::string> candidates(const std::string& value, const wvbi::test::
       if (t != value && t != key.key) c.push_back(t);
     // A path: the other files of the same extension beside it.
     const fs::path p = base_dir / value;
-    if (fs::is_regular_file(p))
+    std::error_code not_a_path;  // a long text (a `source:` paragraph) is no file name
+    if (fs::is_regular_file(p, not_a_path))
       for (const auto& e : fs::directory_iterator(p.parent_path()))
         if (e.path().extension() == p.extension() && e.path().filename() != p.filename())
+          c.push_back((fs::path(value).parent_path() / e.path().filename()).string());
+    // A directory (e.g. an OpenFOAM case): the other directories beside it.
+    if (fs::is_directory(p, not_a_path))
+      for (const auto& e : fs::directory_iterator(p.parent_path()))
+        if (e.is_directory() && e.path().filename() != p.filename())
           c.push_back((fs::path(value).parent_path() / e.path().filename()).string());
     c.push_back(value + "_changed");
   }
@@ -234,7 +259,7 @@ BOOST_AUTO_TEST_CASE(every_documented_key_changes_the_task_key) {
             for (const auto& value : candidates_for_absent(key, base.file.parent_path())) {
               YAML::Node changed = YAML::Clone(base.params);
               if (find(changed, path).IsDefined()) break;
-              set_path(changed, path, YAML::Node(value));
+              if (!set_path(changed, path, YAML::Node(value))) break;
               const auto fp = try_parse(*stage, changed, base.file);
               if (fp && *fp != base.fingerprint) {
                 done = true;
@@ -249,9 +274,22 @@ BOOST_AUTO_TEST_CASE(every_documented_key_changes_the_task_key) {
           // change with it): the canonical form must at least record the value it was given.
           for (const auto& base : bases) {
             const YAML::Node given = find(base.params, path), recorded = find(base.canonical, path);
-            if (given.IsDefined() && given.IsScalar() && recorded.IsDefined() &&
-                recorded.IsScalar() && recorded.Scalar() == given.Scalar()) {
-              BOOST_TEST_MESSAGE(key.where << ": '" << key.key << "' = '" << given.Scalar()
+            // The same leaves in the same order (numbers compared as numbers, e.g. 0.86 and
+            // 0.85999999999999999; lists such as `dofs: [heave, pitch]` leaf by leaf).
+            bool same = given.IsDefined() && recorded.IsDefined();
+            if (same) {
+              std::vector<YAML::Node> a, b;
+              leaves(given, a);
+              leaves(recorded, b);
+              same = !a.empty() && a.size() == b.size();
+              for (std::size_t j = 0; same && j < a.size(); ++j) {
+                double x = 0, y = 0;
+                same = a[j].Scalar() == b[j].Scalar() ||
+                       (is_number(a[j].Scalar(), x) && is_number(b[j].Scalar(), y) && x == y);
+              }
+            }
+            if (same) {
+              BOOST_TEST_MESSAGE(key.where << ": '" << key.key
                                            << "' cannot change alone; it is in the canonical form");
               done = true;
               break;

@@ -30,6 +30,7 @@ struct ModalOptions {
   std::string dominant_set;
   std::string solver;  // "" = the stage default (lanczos)
   int threads = 0;
+  bool force = false;
 };
 
 void print_table(const modal::ModalBasis& b) {
@@ -87,6 +88,8 @@ int run_modal(const workflows::pipeline::StageRegistry& stages, const ModalOptio
     run.output = o.output;
   }
   run.threads = o.threads;
+  run.force = o.force;
+  if (!o.csv.empty()) run.extra_outputs.emplace_back(o.csv);
   run_stage_standalone(*stage, parsed, run);
   const modal::ModalBasis basis = modal::read_modal_basis(run.output.string());
   print_table(basis);
@@ -102,7 +105,7 @@ int run_modal(const workflows::pipeline::StageRegistry& stages, const ModalOptio
                    .c_str(),
                stdout);
   if (!o.csv.empty()) {
-    modal::write_modal_csv(basis, o.csv);
+    modal::write_modal_csv(basis, o.csv);  // atomic (AtomicFile)
     spdlog::info("modal: wrote {}", o.csv);
   }
   if (o.output.empty())
@@ -150,7 +153,9 @@ void add_modal_command(CLI::App& app, CommandSet& set) {
                   "Eigensolver backend: lanczos (default, fast) or spectra (reference)")
       ->check(CLI::IsMember({"lanczos", "spectra"}));
   cmd->add_option("-j,--threads", opts->threads,
-                  "Threads (default: all cores); the result does not depend on it");
+                  "Threads (default and maximum: all cores); the result does not depend on it")
+      ->check(CLI::Range(0, 1 << 20));
+  cmd->add_flag("--force", opts->force, "Replace output files even if they are read-only");
   cmd->callback([&set, opts] {
     set.selected = [stages = set.stages, opts] { return run_modal(*stages, *opts); };
   });

@@ -24,6 +24,7 @@ struct VehicleOptions {
   std::string output = "vehicle.h5";
   std::string csv;
   bool list = false;
+  bool force = false;
 };
 
 int run_vehicle(const workflows::pipeline::StageRegistry& stages, const VehicleOptions& o) {
@@ -55,7 +56,10 @@ int run_vehicle(const workflows::pipeline::StageRegistry& stages, const VehicleO
 
   StandaloneRun run;
   run.output = o.output;
-  run.threads = 1;  // the thread count this command always gave the stage
+  run.force = o.force;
+  if (!o.config.empty()) run.read_files.emplace_back(o.config);
+  if (!o.csv.empty())
+    for (const auto& p : vehicle::vehicle_csv_paths(o.csv)) run.extra_outputs.emplace_back(p);
   run_stage_standalone(*stage, params, run);
   // The report is made from the file just written: what is printed is what was stored.
   const vehicle::VehicleFile v = vehicle::read_vehicle_file(o.output);
@@ -90,6 +94,7 @@ void add_vehicle_command(CLI::App& app, CommandSet& set) {
   cmd->add_option("-o,--output", opts->output, "Output HDF5 file (default vehicle.h5)");
   cmd->add_option("--csv", opts->csv, "Also write PREFIX_modes.csv and PREFIX_wheels.csv");
   cmd->add_flag("--list-presets", opts->list, "List the bundled presets and exit");
+  cmd->add_flag("--force", opts->force, "Replace output files even if they are read-only");
   cmd->callback([&set, opts] {
     set.selected = [stages = set.stages, opts] { return run_vehicle(*stages, *opts); };
   });

@@ -9,14 +9,13 @@ void add_run_command(CLI::App&, CommandSet&);
 void add_dag_command(CLI::App&, CommandSet&);
 void add_status_command(CLI::App&, CommandSet&);
 void add_gc_command(CLI::App&, CommandSet&);
+void add_verify_command(CLI::App&, CommandSet&);
 void add_run_task_command(CLI::App&, CommandSet&);
 void add_submit_command(CLI::App&, CommandSet&);
 void add_wind_check_command(CLI::App&, CommandSet&);
 void add_modal_command(CLI::App&, CommandSet&);
-void add_buffeting_command(CLI::App&, CommandSet&);
 void add_vehicle_command(CLI::App&, CommandSet&);
 void add_vehicle_wind_command(CLI::App&, CommandSet&);
-void add_aero_command(CLI::App&, CommandSet&);
 
 // Only subcommands that really work are listed.
 const std::vector<CommandAdder>& command_adders() {
@@ -27,15 +26,14 @@ const std::vector<CommandAdder>& command_adders() {
       add_dag_command,
       add_status_command,
       add_gc_command,
+      add_verify_command,
       add_run_task_command,
       add_submit_command,
       add_stage_commands,  // `wvbi <kind>` for every generic stage (stage_command.cpp)
       add_wind_check_command,
       add_modal_command,
-      add_buffeting_command,
       add_vehicle_command,
       add_vehicle_wind_command,
-      add_aero_command,
   };
   return adders;
 }

@@ -11,8 +11,10 @@
 #include <thread>
 #include <vector>
 
+#include "meshio/atomic_file.hpp"
 #include "meshio/build_info.hpp"
 #include "meshio/config_reader.hpp"
+#include "meshio/output_target.hpp"
 #include "workflows/pipeline/stage_registry.hpp"
 
 namespace wvbi::app {
@@ -29,21 +31,27 @@ void run_stage_standalone(const workflows::Stage& stage, const workflows::Parsed
           stage.kind(), step, step));
     ctx.inputs[step] = it->second;
   }
-  const std::filesystem::path partial = run.output.string() + ".partial";
-  ctx.output = partial;
-  ctx.seed = run.seed.value_or(0);
-  ctx.threads = run.threads > 0
-                    ? run.threads
-                    : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  ctx.provenance = {build_info().version, build_info().git_revision, {}};
-  try {
-    stage.run(params, ctx);
-  } catch (...) {
-    std::error_code ignored;
-    std::filesystem::remove(partial, ignored);
-    throw;
+  // Nothing the command reads may be written over, and no two outputs may be the same file.
+  std::vector<std::filesystem::path> read = params.input_files;
+  read.insert(read.end(), run.read_files.begin(), run.read_files.end());
+  for (const auto& [step, file] : ctx.inputs) read.push_back(file);
+  check_output_target(run.output, read, run.force);
+  for (const auto& extra : run.extra_outputs) {
+    check_output_target(extra, read, run.force);
+    if (std::filesystem::absolute(extra) == std::filesystem::absolute(run.output))
+      throw std::runtime_error(
+          fmt::format("'{}' is named both as the output and as an extra output", extra.string()));
   }
-  std::filesystem::rename(partial, run.output);  // never leave a half-written result
+  AtomicFile out(run.output);  // the previous file stays whole until the new one is complete
+  out.write_by_name();
+  ctx.output = out.temp_path();
+  ctx.seed = run.seed.value_or(0);
+  // More threads than cores never helps (and each costs a workspace): clamp to the cores.
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  ctx.threads = run.threads > 0 ? std::min(run.threads, cores) : cores;
+  ctx.provenance = {build_info().version, build_info().git_revision, {}};
+  stage.run(params, ctx);
+  out.commit();
 }
 
 namespace {
@@ -54,6 +62,8 @@ struct GenericOptions {
   int threads = 0;
   long long seed = -1;
   std::vector<std::string> inputs;  // STEP=FILE
+  bool force = false;
+  workflows::Stage::Extras extras;
 };
 
 int run_generic(const workflows::Stage& stage, const GenericOptions& o) {
@@ -85,9 +95,13 @@ int run_generic(const workflows::Stage& stage, const GenericOptions& o) {
     spdlog::warn("{}: --seed ignored: the configuration sets its own 'seed'", o.config);
   run.output = o.output;
   run.threads = o.threads;
+  run.force = o.force;
+  run.read_files.emplace_back(o.config);
+  run.extra_outputs = stage.extra_outputs(o.output, o.extras);
   if (o.seed >= 0) run.seed = static_cast<std::uint64_t>(o.seed);
   run_stage_standalone(stage, params, run);
   spdlog::info("{}: wrote {}", kind, o.output);
+  stage.after_standalone(run.output, o.extras);
   return 0;
 }
 
@@ -104,7 +118,11 @@ void add_generic_command(CLI::App& app, CommandSet& set, const workflows::Stage&
                   fmt::format("Output file ({})", stage.output_extension()))
       ->required();
   cmd->add_option("-j,--threads", opts->threads,
-                  "Threads (default: all cores); the result does not depend on it");
+                  "Threads (default and maximum: all cores); the result does not depend on it")
+      ->check(CLI::Range(0, 1 << 20));
+  if (!stage.csv_help().empty()) cmd->add_option("--csv", opts->extras.csv, stage.csv_help());
+  if (!stage.plot_help().empty()) cmd->add_flag("--plot", opts->extras.plot, stage.plot_help());
+  cmd->add_flag("--force", opts->force, "Replace output files even if they are read-only");
   if (stage.uses_seed())
     cmd->add_option("--seed", opts->seed, "Seed when the configuration has no 'seed' key")
         ->check(CLI::NonNegativeNumber);

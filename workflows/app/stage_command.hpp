@@ -2,7 +2,8 @@
 // The one stand-alone runner of a Stage: `wvbi <kind> ...` outside a pipeline. Every stage's
 // subcommand goes through it, generated ones (Stage::Command::generic, add_stage_commands) and
 // custom ones (e.g. cmd_modal.cpp) alike, so that they behave the same: the stage's parse() and
-// run() as in a pipeline, the output written to OUT.partial and renamed only on success.
+// run() as in a pipeline; the output (and every extra file) checked before any work starts
+// (meshio/output_target.hpp) and published atomically only on success (meshio/atomic_file.hpp).
 
 #include <CLI/CLI.hpp>
 
@@ -11,6 +12,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "workflows/stage.hpp"
@@ -19,7 +21,12 @@ namespace wvbi::app {
 
 struct StandaloneRun {
   std::filesystem::path output;
-  int threads = 0;                       // 0: every core
+  int threads = 0;                       // 0: every core; more than the cores are clamped
+  bool force = false;                    // --force: replace read-only outputs
+  // Other files the command will write after the run (--csv, plots): checked up front too.
+  std::vector<std::filesystem::path> extra_outputs;
+  // Files the command read besides params.input_files (the configuration): never overwritten.
+  std::vector<std::filesystem::path> read_files;
   std::optional<std::uint64_t> seed;     // the pipeline seed a stand-alone run stands in for
   // The files standing in for the outputs of the steps the parameters refer to ({from: STEP}).
   std::map<std::string, std::filesystem::path> inputs;

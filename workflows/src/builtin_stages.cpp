@@ -9,6 +9,8 @@
   X(buffeting)                 \
   X(vehicle)                   \
   X(aero)                      \
+  X(vbi)                       \
+  X(road)                      \
   /* end of the list: add X(<kind>) \ lines above */
 
 namespace wvbi::workflows {

@@ -12,11 +12,13 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "meshio/diagnostics.hpp"
 #include "meshio/h5io.hpp"
+#include "meshio/input_ref.hpp"
 
 namespace wvbi::workflows {
 
@@ -44,6 +46,20 @@ struct StageContext {
   int threads = 1;               // threads the stage may use; results must not depend on it
   h5::Provenance provenance;     // written to the root of every HDF5 output
 };
+
+// The file a `{from: FILE_OR_STEP}` parameter names: the file itself, or the output of the step
+// (ctx.inputs, filled by the engine or by `--input STEP=FILE`). Empty if the parameter is not
+// given. Throws naming `kind` and `key` if the step's output is not there.
+inline std::filesystem::path resolve_input(const config::InputRef& ref, const StageContext& ctx,
+                                           const std::string& kind, const std::string& key) {
+  if (!ref.given()) return {};
+  if (!ref.from_step) return ref.file;
+  const auto it = ctx.inputs.find(ref.from);
+  if (it == ctx.inputs.end())
+    throw std::runtime_error(kind + ": " + key + ".from '" + ref.from +
+                             "' is neither a file nor a step of this pipeline");
+  return it->second;
+}
 
 // Concurrency: the pipeline engine calls run() of one Stage object from several
 // threads at once (one task per worker thread, `wvbi run -j N`). A stage must therefore keep no
@@ -85,6 +101,27 @@ class Stage {
     none,
   };
   virtual Command command() const { return Command::generic; }
+
+  // What a stand-alone run adds beside its output (only the command line calls these; a
+  // pipeline keeps its outputs in the store): a summary on stdout, and on request CSV summaries
+  // or SVG plots. The adapter calls the area's formatters and writes through meshio's
+  // AtomicFile, like every writer.
+  struct Extras {
+    std::string csv;    // the --csv value (a file or a prefix, as csv_help() says); empty: none
+    bool plot = false;  // --plot
+  };
+  // The help of `--csv` and `--plot`; empty (the default): the option is not offered.
+  virtual std::string csv_help() const { return {}; }
+  virtual std::string plot_help() const { return {}; }
+  // The files after_standalone() will write beside `output` for `extras` (checked before the
+  // run starts).
+  virtual std::vector<std::filesystem::path> extra_outputs(const std::filesystem::path& /*output*/,
+                                                           const Extras& /*extras*/) const {
+    return {};
+  }
+  // Called after `output` is published; prints the summary, writes the extras.
+  virtual void after_standalone(const std::filesystem::path& /*output*/,
+                                const Extras& /*extras*/) const {}
 };
 
 }  // namespace wvbi::workflows

@@ -4,11 +4,13 @@
 #include <spdlog/spdlog.h>
 
 #include <any>
+#include <cstdio>
 #include <memory>
 
 #include "workflows/stage.hpp"
 #include "wvbi/aero/aero_config.hpp"
 #include "wvbi/aero/aero_file.hpp"
+#include "wvbi/aero/aero_plot.hpp"
 
 namespace wvbi::workflows {
 
@@ -17,14 +19,52 @@ namespace {
 class AeroStage final : public Stage {
  public:
   std::string kind() const override { return "aero"; }
-  // `wvbi aero` has its own subcommand (workflows/app/cmd_aero.cpp: summaries, reports).
-  Command command() const override { return Command::custom; }
   std::string code_version() const override { return "aero-1"; }
   std::string summary() const override {
     return "deck coefficient tables (CSV, YAML, OpenFOAM), slopes at alpha_s, sections along "
            "the deck, HDF5";
   }
   bool uses_seed() const override { return false; }
+  std::string help() const override {
+    return "Static aerodynamic coefficients of the deck cross-sections (paper Sect. 4, Eq. 18-20):\n"
+           "C_D, C_L, C_M tables from CSV, inline YAML or OpenFOAM forceCoeffs output, converted to\n"
+           "the deck's wind axes, their slopes at the static angle alpha_s by a local polynomial\n"
+           "least-squares fit, and the sections along the deck (x ranges or node sets, optional\n"
+           "linear interpolation). Input: a YAML block (keys in docs/aero.md).\n"
+           "Output: HDF5 (docs/formats.md) and, beside it, PREFIX_table.csv, PREFIX_fit.csv,\n"
+           "PREFIX_alpha_s.csv (PREFIX: --csv, default the output path without its extension);\n"
+           "--plot adds PREFIX_CD.svg, PREFIX_CL.svg, PREFIX_CM.svg, PREFIX_slopes.svg. Prints\n"
+           "the coefficients at alpha_s.\n"
+           "Example:\n"
+           "  wvbi aero examples/aero/three_sections.yaml -o aero.h5 --csv aero --plot";
+  }
+  std::string csv_help() const override {
+    return "Prefix of the CSV and SVG files (default: the output path without its extension)";
+  }
+  std::string plot_help() const override {
+    return "Also plot the tables and fitted curves as SVG (gnuplot), beside the CSV or the output";
+  }
+  static std::string prefix(const std::filesystem::path& output, const Extras& e) {
+    return e.csv.empty() ? std::filesystem::path(output).replace_extension("").string() : e.csv;
+  }
+  std::vector<std::filesystem::path> extra_outputs(const std::filesystem::path& output,
+                                                   const Extras& e) const override {
+    std::vector<std::filesystem::path> out;
+    for (const std::string& p : aero::aero_csv_paths(prefix(output, e))) out.emplace_back(p);
+    if (e.plot)
+      for (const std::string& p : aero::aero_plot_paths(prefix(output, e))) out.emplace_back(p);
+    return out;
+  }
+  void after_standalone(const std::filesystem::path& output, const Extras& e) const override {
+    // The summaries are made from the file just written: what the user sees is what is stored.
+    const aero::AeroModel model = aero::read_aero_file(output.string());
+    for (const std::string& p : aero::write_aero_csv(model, prefix(output, e)))
+      spdlog::info("aero: wrote {}", p);
+    if (e.plot)
+      for (const std::string& p : aero::write_aero_plots(model, prefix(output, e)))
+        spdlog::info("aero: wrote {}", p);
+    std::fputs(aero::format_alpha_s_table(model).c_str(), stdout);
+  }
 
   ParsedParams parse(const YAML::Node& params, const std::string& file,
                      const std::filesystem::path& base_dir, Diagnostics& diag) const override {

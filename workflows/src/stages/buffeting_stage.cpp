@@ -4,29 +4,22 @@
 #include <spdlog/spdlog.h>
 
 #include <any>
+#include <cstdio>
 #include <map>
 #include <memory>
 
+#include "meshio/atomic_file.hpp"
 #include "modal/modal_basis.hpp"
 #include "workflows/stage.hpp"
 #include "wvbi/aero/aero_file.hpp"
 #include "wvbi/buffeting/buffeting_config.hpp"
+#include "wvbi/buffeting/buffeting_h5.hpp"
 #include "wvbi/buffeting/buffeting_run.hpp"
 #include "wvbi/wind/wind_h5.hpp"
 
 namespace wvbi::workflows {
 
 namespace {
-
-std::filesystem::path input_path(const buffeting::InputRef& ref, const StageContext& ctx,
-                                 const std::string& key) {
-  if (!ref.from_step) return ref.file;
-  const auto it = ctx.inputs.find(ref.from);
-  if (it == ctx.inputs.end())
-    throw std::runtime_error("buffeting: " + key + ".from '" + ref.from +
-                             "' is neither a file nor a step of this pipeline");
-  return it->second;
-}
 
 class BuffetingStage final : public Stage {
  public:
@@ -36,9 +29,35 @@ class BuffetingStage final : public Stage {
     return "bridge response to the deck wind (mean, buffeting, self-excited; no vehicles), HDF5";
   }
   bool uses_seed() const override { return false; }
-  // `wvbi buffeting CONFIG.yaml -o OUT [--csv PREFIX]` (workflows/app/cmd_buffeting.cpp) also
-  // prints the monitor table and writes the envelope CSV.
-  Command command() const override { return Command::custom; }
+  std::string help() const override {
+    return "Bridge response to a skew wind field without vehicles (paper Sect. 4, 5.3): mean,\n"
+           "buffeting and self-excited deck forces (Eq. 18-20) on the modal basis, integrated by\n"
+           "Newmark average acceleration at the wind's time step.\n"
+           "Input: a YAML block (keys in docs/buffeting.md: modes, wind, aero or coefficients,\n"
+           "deck_set, damping_ratio, air_density_kg_m3, force_scale, ramp_s, self_excited,\n"
+           "response, monitor, envelope_set, statistics_from_s); files it names, or\n"
+           "--input STEP=FILE for {from: STEP} references.\n"
+           "Output: HDF5 with modal coordinates, monitor histories, deck envelopes, C_ae, K_ae\n"
+           "(docs/formats.md); prints peaks and RMS at the monitor nodes.\n"
+           "Example:\n"
+           "  wvbi buffeting buffeting.yaml -o response.h5 --csv response";
+  }
+  std::string csv_help() const override {
+    return "PREFIX: also write PREFIX_envelope.csv (statistics along the deck)";
+  }
+  std::vector<std::filesystem::path> extra_outputs(const std::filesystem::path&,
+                                                   const Extras& e) const override {
+    if (e.csv.empty()) return {};
+    return {e.csv + "_envelope.csv"};
+  }
+  void after_standalone(const std::filesystem::path& output, const Extras& e) const override {
+    const buffeting::BuffetingResult r = buffeting::read_buffeting_file(output.string());
+    std::fputs(buffeting::format_monitor_summary(r).c_str(), stdout);
+    if (!e.csv.empty()) {
+      write_file_atomically(e.csv + "_envelope.csv", buffeting::format_envelope_csv(r));
+      spdlog::info("buffeting: wrote {}_envelope.csv", e.csv);
+    }
+  }
 
   ParsedParams parse(const YAML::Node& params, const std::string& file,
                      const std::filesystem::path& base_dir, Diagnostics& diag) const override {
@@ -57,14 +76,14 @@ class BuffetingStage final : public Stage {
 
   void run(const ParsedParams& params, const StageContext& ctx) const override {
     const auto& c = std::any_cast<const buffeting::BuffetingConfig&>(params.config);
-    const modal::ModalBasis basis = modal::read_modal_basis(input_path(c.modes, ctx, "modes").string());
-    const wind::WindFile wind = wind::read_wind_file(input_path(c.wind, ctx, "wind").string());
+    const modal::ModalBasis basis = modal::read_modal_basis(resolve_input(c.modes, ctx, "buffeting", "modes").string());
+    const wind::WindFile wind = wind::read_wind_file(resolve_input(c.wind, ctx, "buffeting", "wind").string());
     std::vector<aero::DeckCoefficients> coeff;
     if (c.coefficients) {
       coeff.push_back(*c.coefficients);
     } else {
       // The aero stage's sections along the deck, evaluated at each node of the deck line.
-      const aero::AeroModel model = aero::read_aero_file(input_path(c.aero, ctx, "aero").string());
+      const aero::AeroModel model = aero::read_aero_file(resolve_input(c.aero, ctx, "buffeting", "aero").string());
       const auto ids = buffeting::node_set(basis, c.deck_set, "deck_set");
       std::map<std::int64_t, double> x_of;
       for (std::size_t i = 0; i < basis.node_ids.size(); ++i)

@@ -49,6 +49,12 @@ YAML::Node table_yaml(const CoefficientTable& t) {
   n["CD"] = t.CD;
   n["CL"] = t.CL;
   n["CM"] = t.CM;
+  // The spreads are stored in aero.h5 and plotted: a changed spread is a changed result.
+  if (t.has_spread()) {
+    n["CD_std"] = t.CD_std;
+    n["CL_std"] = t.CL_std;
+    n["CM_std"] = t.CM_std;
+  }
   return n;
 }
 
@@ -237,6 +243,34 @@ AeroConfig parse_aero_config(const YAML::Node& node, const std::string& file,
   }
   out.model.config_yaml = YAML::Dump(out.canonical);
   return out;
+}
+
+DeckCoefficients parse_constant_coefficients(config::ConfigReader& parent, const std::string& key) {
+  config::ConfigReader k = parent.child(key);
+  DeckCoefficients d;
+  d.B_m = k.number("B_m", config::positive());
+  d.D_m = k.number("D_m", config::positive());
+  d.CD = k.number("CD");
+  d.CL = k.number("CL");
+  d.CM = k.number("CM");
+  d.dCD = k.number("dCD_per_rad");
+  d.dCL = k.number("dCL_per_rad");
+  d.dCM = k.number("dCM_per_rad");
+  k.finish();
+  return d;
+}
+
+YAML::Node constant_coefficients_yaml(const DeckCoefficients& c) {
+  YAML::Node k(YAML::NodeType::Map);
+  k["B_m"] = c.B_m;
+  k["D_m"] = c.D_m;
+  k["CD"] = c.CD;
+  k["CL"] = c.CL;
+  k["CM"] = c.CM;
+  k["dCD_per_rad"] = c.dCD;
+  k["dCL_per_rad"] = c.dCL;
+  k["dCM_per_rad"] = c.dCM;
+  return k;
 }
 
 }  // namespace wvbi::aero

@@ -8,6 +8,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "meshio/atomic_file.hpp"
+
 namespace wvbi::aero {
 
 namespace {
@@ -58,8 +60,6 @@ void check_before_write(const AeroModel& m) {
 void write_aero_file(const AeroModel& m, const std::string& path, const h5::Provenance& prov_in) {
   check_before_write(m);
   h5::Provenance prov = prov_in;
-  prov.extra["schema"] = std::string("wvbi-aero");
-  prov.extra["schema_version"] = kAeroSchemaVersion;
   prov.extra["stage"] = std::string("aero");
   prov.extra["config_yaml"] = m.config_yaml;
   prov.extra["axes"] = std::string(
@@ -67,8 +67,10 @@ void write_aero_file(const AeroModel& m, const std::string& path, const h5::Prov
       "(docs/conventions.md)");
 
   auto lock = h5::lock();
-  H5::H5File f = h5::create_file(path);
+  h5::OutputFile out(path);  // in memory until commit(): no partial file, ever
+  H5::H5File& f = out.file();
   h5::write_provenance(f, prov);
+  h5::write_schema(f, kAeroSchema);
   H5::Group root = f.openGroup("/");
   H5::Group sections = h5::ensure_group(root, "sections");
   std::vector<std::string> names;
@@ -131,6 +133,7 @@ void write_aero_file(const AeroModel& m, const std::string& path, const h5::Prov
   h5::write_ints(deck, "has_x_range", has_x);
   h5::write_vector(deck, "x_min_m", xmin, "m");
   h5::write_vector(deck, "x_max_m", xmax, "m");
+  out.commit();
 }
 
 AeroModel read_aero_file(const std::string& path) {
@@ -140,13 +143,7 @@ AeroModel read_aero_file(const std::string& path) {
   auto fail = [&](const std::string& why) {
     return std::runtime_error(fmt::format("{}: not a valid aero file: {}", path, why));
   };
-  if (!h5::has_attr(root, "schema") || h5::attr_string(root, "schema") != "wvbi-aero")
-    throw fail("no schema attribute 'wvbi-aero' (written by `wvbi aero`?)");
-  const std::int64_t version = h5::attr_int(root, "schema_version");
-  if (version != kAeroSchemaVersion)
-    throw std::runtime_error(fmt::format(
-        "{}: aero schema version {}, this wvbi reads version {} (re-run the aero stage)", path,
-        version, kAeroSchemaVersion));
+  h5::check_schema(f, path, kAeroSchema);
   AeroModel m;
   if (h5::has_attr(root, "config_yaml")) m.config_yaml = h5::attr_string(root, "config_yaml");
   try {
@@ -236,17 +233,7 @@ namespace {
 std::string num(double v) { return fmt::format("{}", v); }
 
 void write_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".partial";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.close();
-    if (!out) {
-      std::filesystem::remove(tmp);
-      throw std::runtime_error("cannot write '" + path + "'");
-    }
-  }
-  std::filesystem::rename(tmp, path);
+  write_file_atomically(path, text);  // meshio/atomic_file.hpp: checked, fsync'ed, renamed
 }
 
 }  // namespace
@@ -291,13 +278,35 @@ std::string format_alpha_s_csv(const AeroModel& m) {
   return s;
 }
 
+std::vector<std::string> aero_csv_paths(const std::string& prefix) {
+  return {prefix + "_table.csv", prefix + "_fit.csv", prefix + "_alpha_s.csv"};
+}
+
 std::vector<std::string> write_aero_csv(const AeroModel& m, const std::string& prefix) {
-  const std::vector<std::string> paths = {prefix + "_table.csv", prefix + "_fit.csv",
-                                          prefix + "_alpha_s.csv"};
+  const std::vector<std::string> paths = aero_csv_paths(prefix);
   write_atomically(paths[0], format_table_csv(m));
   write_atomically(paths[1], format_fit_csv(m));
   write_atomically(paths[2], format_alpha_s_csv(m));
   return paths;
+}
+
+namespace {
+// For display at 5 decimals only: a slope of 1e-16 (the fit of an even curve) shows as 0, not -0.
+double shown(double v) { return std::abs(v) < 5e-6 ? 0.0 : v; }
+}  // namespace
+
+std::string format_alpha_s_table(const AeroModel& m) {
+  std::string out = fmt::format("{:<10} {:>9} {:>7} {:>6} {:>10} {:>10} {:>10} {:>11} {:>11} {:>11}\n",
+                                "section", "alpha_s", "B_m", "D_m", "CD", "CL", "CM", "dCD/rad",
+                                "dCL/rad", "dCM/rad");
+  for (const Section& s : m.sections) {
+    const DeckCoefficients& c = s.at_alpha_s;
+    out += fmt::format("{:<10} {:>9.3f} {:>7.3f} {:>6.3f} {:>10.5f} {:>10.5f} {:>10.5f} "
+                       "{:>11.5f} {:>11.5f} {:>11.5f}\n",
+                       s.name, s.alpha_s_deg, c.B_m, c.D_m, shown(c.CD), shown(c.CL), shown(c.CM),
+                       shown(c.dCD), shown(c.dCL), shown(c.dCM));
+  }
+  return out;
 }
 
 }  // namespace wvbi::aero

@@ -10,6 +10,10 @@ namespace {
 const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
 }
 
+std::vector<std::string> aero_plot_paths(const std::string& prefix) {
+  return {prefix + "_CD.svg", prefix + "_CL.svg", prefix + "_CM.svg", prefix + "_slopes.svg"};
+}
+
 std::vector<std::string> write_aero_plots(const AeroModel& m, const std::string& prefix) {
   std::vector<std::string> paths;
   const char* names[3] = {"CD", "CL", "CM"};

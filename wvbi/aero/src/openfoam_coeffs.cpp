@@ -429,8 +429,10 @@ OpenFoamTable read_openfoam_table(config::ConfigReader& r, const fs::path& base_
   c["function"] = function;
   c["span_m"] = span_m;
   c["alpha_by"] = alpha_by;
-  if (w) c["wind_dir"] = std::vector<double>{(*w)[0], (*w)[1], (*w)[2]};
-  if (u) c["up_dir"] = std::vector<double>{(*u)[0], (*u)[1], (*u)[2]};
+  // The directions as written (a scaled vector is the same direction, but recording the text is
+  // what makes every edit of the key a new task key; a recompute is the only cost).
+  if (w) c["wind_dir"] = r.has("wind_dir") ? r.numbers("wind_dir") : std::vector<double>{(*w)[0], (*w)[1], (*w)[2]};
+  if (u) c["up_dir"] = r.has("up_dir") ? r.numbers("up_dir") : std::vector<double>{(*u)[0], (*u)[1], (*u)[2]};
   if (ref) c["reference_point_m"] = std::vector<double>{(*ref)[0], (*ref)[1], (*ref)[2]};
   if (from_s) c["average_from_s"] = *from_s;
   if (last_s) c["average_last_s"] = *last_s;

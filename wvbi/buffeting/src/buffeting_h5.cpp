@@ -2,6 +2,8 @@
 #include "wvbi/buffeting/buffeting_h5.hpp"
 
 #include <fmt/format.h>
+
+#include <cmath>
 #include <hdf5.h>
 
 #include <stdexcept>
@@ -81,16 +83,17 @@ void write_buffeting_file(const BuffetingResult& r, const std::string& path,
   require_finite(r.C_ae, "C_ae");
   require_finite(r.K_ae, "K_ae");
   require_finite(r.q_static, "the static deflection");
+  require_finite(r.monitor_static, "the static deflection");
   const bool dynamic = r.response == "dynamic";
   if (dynamic) {
     for (const auto* v : {&r.envelope.max, &r.envelope.min, &r.envelope.std})
       require_finite(*v, "the deck envelope");
   }
   auto lock = h5::lock();
-  H5::H5File f = h5::create_file(path);
+  h5::OutputFile out(path);  // in memory until commit(): no partial file, ever
+  H5::H5File& f = out.file();
   h5::write_provenance(f, provenance);
-  h5::set_attr(f, "schema", std::string("wvbi-buffeting"));
-  h5::set_attr(f, "schema_version", kBuffetingSchemaVersion);
+  h5::write_schema(f, kBuffetingSchema);
   h5::set_attr(f, "stage", std::string("buffeting"));
   h5::set_attr(f, "response", r.response);
   h5::set_attr(f, "config_yaml", r.config_yaml);
@@ -122,6 +125,7 @@ void write_buffeting_file(const BuffetingResult& r, const std::string& path,
   H5::Group mon = h5::ensure_group(root, "monitor");
   h5::write_ints(mon, "node_id", r.monitor.node_id);
   h5::write_vector(mon, "x", r.monitor_x, "m");
+  write_dofs(mon, "static", r.monitor_static);
   if (dynamic) {
     const std::pair<const char*, const Eigen::MatrixXd*> kinds[3] = {
         {"displacement", &r.monitor.displacement},
@@ -148,18 +152,13 @@ void write_buffeting_file(const BuffetingResult& r, const std::string& path,
     write_dofs(env, "min", r.envelope.min);
     write_dofs(env, "peak", r.envelope.peak);
   }
-  f.close();
+  out.commit();
 }
 
 BuffetingResult read_buffeting_file(const std::string& path) {
   auto lock = h5::lock();
   H5::H5File f = h5::open_file(path);
-  if (!h5::has_attr(f, "schema") || h5::attr_string(f, "schema") != "wvbi-buffeting")
-    throw std::runtime_error(fmt::format("'{}': not a buffeting response file", path));
-  const auto version = h5::attr_int(f, "schema_version");
-  if (version != kBuffetingSchemaVersion)
-    throw std::runtime_error(fmt::format("'{}': buffeting schema version {}, this wvbi reads {}",
-                                         path, version, kBuffetingSchemaVersion));
+  h5::check_schema(f, path, kBuffetingSchema);
   BuffetingResult r;
   r.response = h5::attr_string(f, "response");
   r.config_yaml = h5::attr_string(f, "config_yaml");
@@ -189,6 +188,7 @@ BuffetingResult read_buffeting_file(const std::string& path) {
   const H5::Group mon = root.openGroup("monitor");
   r.monitor.node_id = h5::read_ints(mon, "node_id");
   r.monitor_x = h5::read_vector(mon, "x");
+  r.monitor_static = read_dofs(mon, "static");
   if (dynamic) {
     Eigen::MatrixXd* dst[3] = {&r.monitor.displacement, &r.monitor.velocity,
                                &r.monitor.acceleration};
@@ -241,6 +241,39 @@ std::string format_envelope_csv(const BuffetingResult& r) {
     out += '\n';
   }
   return out;
+}
+
+std::string format_monitor_summary(const BuffetingResult& r) {
+  if (r.response != "dynamic") {
+    std::string s = "Quasi-static deflection (mean forces only), p, h in m, alpha in rad:\n";
+    for (std::size_t i = 0; i < r.monitor.node_id.size(); ++i)
+      s += fmt::format("  node {}: p = {:.6g}, h = {:.6g}, alpha = {:.6g}\n", r.monitor.node_id[i],
+                       r.monitor_static(3 * static_cast<Eigen::Index>(i)),
+                       r.monitor_static(3 * static_cast<Eigen::Index>(i) + 1),
+                       r.monitor_static(3 * static_cast<Eigen::Index>(i) + 2));
+    return s;
+  }
+  std::string s = fmt::format(
+      "Response at the monitor nodes from t = {} s (p, h in m; alpha in rad):\n", r.statistics_from_s);
+  s += fmt::format("{:>8} {:>10} {:>5} {:>13} {:>13} {:>13} {:>13} {:>13}\n", "node", "x_m", "dof",
+                   "static", "mean", "std", "rms", "peak");
+  const char* dof[3] = {"p", "h", "alpha"};
+  const Eigen::Index nt = r.t.size();
+  const auto first = static_cast<Eigen::Index>(std::llround(r.statistics_from_s / r.modal.dt_s));
+  for (std::size_t i = 0; i < r.monitor.node_id.size(); ++i)
+    for (int d = 0; d < 3; ++d) {
+      const auto row = r.monitor.displacement.row(3 * static_cast<Eigen::Index>(i) + d)
+                           .segment(first, nt - first);
+      const double mean = row.mean();
+      const double std = std::sqrt((row.array() - mean).square().mean());
+      const double rms = std::sqrt(row.array().square().mean());
+      const double peak = row.cwiseAbs().maxCoeff();
+      const double stat = r.monitor_static(3 * static_cast<Eigen::Index>(i) + d);
+      s += fmt::format("{:>8} {:>10.3f} {:>5} {:>13.6g} {:>13.6g} {:>13.6g} {:>13.6g} {:>13.6g}\n",
+                       r.monitor.node_id[i], r.monitor_x(static_cast<Eigen::Index>(i)), dof[d],
+                       stat, mean, std, rms, peak);
+    }
+  return s;
 }
 
 }  // namespace wvbi::buffeting

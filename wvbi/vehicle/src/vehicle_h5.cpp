@@ -53,11 +53,11 @@ void write_vehicle_file(const std::string& path, const VehicleFile& v, const h5:
 
   auto lock = h5::lock();
   try {
-    H5::H5File f = h5::create_file(path);
+    h5::OutputFile out(path);  // in memory until commit(): no partial file, ever
+    H5::H5File& f = out.file();
     h5::write_provenance(f, prov);
+    h5::write_schema(f, kVehicleSchema);
     H5::Group root = f.openGroup("/");
-    h5::set_attr(root, "schema", std::string(kVehicleSchema));
-    h5::set_attr(root, "schema_version", kVehicleSchemaVersion);
     h5::set_attr(root, "name", m.name);
     h5::set_attr(root, "source", v.source);
 
@@ -116,6 +116,7 @@ void write_vehicle_file(const std::string& path, const VehicleFile& v, const h5:
     // (modes, dofs): row k is mode k, mass-normalised.
     h5::write_matrix(mg, "shapes", row_major(v.modes.shapes.transpose()), "mass-normalised");
     h5::write_strings(mg, "dominant", v.modes.dominant);
+    out.commit();
   } catch (const H5::Exception& e) {
     throw std::runtime_error(fmt::format("{}: HDF5 write failed: {}", path, e.getDetailMsg()));
   }
@@ -126,14 +127,8 @@ VehicleFile read_vehicle_file(const std::string& path) {
   VehicleFile v;
   try {
     H5::H5File file = h5::open_file(path);
+    h5::check_schema(file, path, kVehicleSchema);
     H5::Group f = file.openGroup("/");
-    if (!h5::has_attr(f, "schema") || h5::attr_string(f, "schema") != kVehicleSchema)
-      throw std::runtime_error(fmt::format("{}: not a vehicle file (root attribute schema != '{}')",
-                                           path, kVehicleSchema));
-    const auto version = h5::attr_int(f, "schema_version");
-    if (version != kVehicleSchemaVersion)
-      throw std::runtime_error(fmt::format("{}: vehicle schema version {} (this wvbi reads {})", path,
-                                           version, kVehicleSchemaVersion));
     VehicleModel& m = v.model;
     m.name = h5::attr_string(f, "name");
     v.source = h5::attr_string(f, "source");

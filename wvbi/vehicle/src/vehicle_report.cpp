@@ -95,10 +95,16 @@ std::pair<std::string, std::string> write_vehicle_csv(const VehicleFile& v, cons
                           c.y_m, c.dof_vertical, c.dof_lateral, c.k_vertical_n_per_m, c.c_vertical_ns_per_m,
                           c.k_lateral_n_per_m, c.c_lateral_ns_per_m, m.static_wheel_load_n[w]);
   }
-  const std::string pm = prefix + "_modes.csv", pw = prefix + "_wheels.csv";
+  const std::vector<std::string> names = vehicle_csv_paths(prefix);
+  const std::string& pm = names[0];
+  const std::string& pw = names[1];
   detail::write_text_atomically(pm, modes);
   detail::write_text_atomically(pw, wheels);
   return {pm, pw};
+}
+
+std::vector<std::string> vehicle_csv_paths(const std::string& prefix) {
+  return {prefix + "_modes.csv", prefix + "_wheels.csv"};
 }
 
 }  // namespace wvbi::vehicle

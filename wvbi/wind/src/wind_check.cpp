@@ -8,7 +8,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "wvbi/wind/library_locks.hpp"
+#include "meshio/library_locks.hpp"
 
 namespace wvbi::wind {
 

@@ -26,8 +26,8 @@
 #include "meshio/parallel.hpp"
 #include "meshio/progress.hpp"
 #include "wvbi/wind/envelope_ldlt.hpp"
-#include "wvbi/wind/library_locks.hpp"
-#include "wvbi/wind/phases.hpp"
+#include "meshio/library_locks.hpp"
+#include "meshio/random_phases.hpp"
 
 namespace wvbi::wind {
 

@@ -5,7 +5,7 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "wvbi/wind/library_locks.hpp"
+#include "meshio/yaml_attrs.hpp"
 #include "wvbi/wind/site_model.hpp"
 
 namespace wvbi::wind {
@@ -42,32 +42,7 @@ void write_rows(H5::Group& g, const std::string& name, const double* data, std::
   }
 }
 
-std::string flow_text(const YAML::Node& n) {
-  YAML::Emitter e;
-  e << YAML::Flow << n;
-  return e.c_str();
-}
-
 }  // namespace
-
-void flatten_attrs(const YAML::Node& n, const std::string& prefix, h5::Attrs& out) {
-  for (const auto& kv : n) {
-    const std::string key = prefix.empty() ? kv.first.Scalar() : prefix + "." + kv.first.Scalar();
-    const YAML::Node& v = kv.second;
-    if (v.IsMap()) {
-      flatten_attrs(v, key, out);
-    } else if (v.IsSequence()) {
-      out[key] = flow_text(v);
-    } else {
-      try {
-        if (v.Scalar() == "true" || v.Scalar() == "false") throw YAML::Exception({}, "");
-        out[key] = v.as<double>();
-      } catch (const YAML::Exception&) {
-        out[key] = v.Scalar();
-      }
-    }
-  }
-}
 
 void write_wind_file(const std::string& path, WindField& field, const WindConfig& c,
                      std::uint64_t seed, h5::Provenance prov) {
@@ -77,7 +52,7 @@ void write_wind_file(const std::string& path, WindField& field, const WindConfig
   const std::size_t first = static_cast<std::size_t>(field.first);
 
   const YAML::Node canon = canonical_yaml(c);
-  flatten_attrs(canon, "", prov.extra);
+  h5::flatten_attrs(canon, "", prov.extra);
   prov.extra["seed"] = static_cast<std::int64_t>(seed);
   prov.extra["config_yaml"] = std::string(YAML::Dump(canon));
   prov.extra["stage"] = std::string("wind");
@@ -96,7 +71,8 @@ void write_wind_file(const std::string& path, WindField& field, const WindConfig
   }
 
   auto lock = h5::lock();  // meshio/h5io.hpp: serial HDF5 is not thread-safe
-  H5::H5File f = h5::create_file(path);
+  h5::OutputFile out(path);  // in memory until commit(): no partial file, ever
+  H5::H5File& f = out.file();
   h5::write_provenance(f, prov);
   h5::write_schema(f, kWindFieldSchema);
   H5::Group root = f.openGroup("/");
@@ -150,6 +126,7 @@ void write_wind_file(const std::string& path, WindField& field, const WindConfig
     write_rows(root, totals[i], d, n, len, 0, len, "m/s", what[i]);
     field.data[i].reset();  // release as soon as written
   }
+  out.commit();
 }
 
 WindFile read_wind_file(const std::string& path) {

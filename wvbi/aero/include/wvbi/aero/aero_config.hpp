@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "meshio/config_reader.hpp"
 #include "meshio/diagnostics.hpp"
 #include "wvbi/aero/aero_model.hpp"
 
@@ -28,5 +29,11 @@ struct AeroConfig {
 // `base_dir` resolves relative file names. Errors go to `diag`; nothing is thrown for bad input.
 AeroConfig parse_aero_config(const YAML::Node& node, const std::string& file,
                              const std::filesystem::path& base_dir, Diagnostics& diag);
+
+// Constant deck coefficients given inline by a stage that reads them instead of an aero file:
+// `KEY: {B_m, D_m, CD, CL, CM, dCD_per_rad, dCL_per_rad, dCM_per_rad}` (wind axes, per rad).
+DeckCoefficients parse_constant_coefficients(config::ConfigReader& parent,
+                                             const std::string& key = "coefficients");
+YAML::Node constant_coefficients_yaml(const DeckCoefficients& c);  // the same keys, canonical
 
 }  // namespace wvbi::aero

@@ -12,5 +12,7 @@ namespace wvbi::aero {
 // ± spread bars as a band where the source gave one), its fitted curve, and α_s marked; and
 // PREFIX_slopes.svg with the fitted slopes dC/dα per radian. Returns the paths written.
 std::vector<std::string> write_aero_plots(const AeroModel& model, const std::string& prefix);
+// The names write_aero_plots(model, prefix) writes.
+std::vector<std::string> aero_plot_paths(const std::string& prefix);
 
 }  // namespace wvbi::aero

@@ -1,6 +1,6 @@
 #pragma once
 // The `buffeting` stage's output (docs/formats.md, "Buffeting response (HDF5)", schema
-// "wvbi-buffeting" version kBuffetingSchemaVersion, checked on read) and its CSV summary.
+// "wvbi-buffeting" version kBuffetingSchema.version, checked on read) and its CSV summary.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -13,7 +13,7 @@
 
 namespace wvbi::buffeting {
 
-inline constexpr std::int64_t kBuffetingSchemaVersion = 1;
+inline const h5::Schema kBuffetingSchema{"wvbi-buffeting", 1};  // root attributes schema, schema_version
 
 struct BuffetingResult {
   std::string response = "dynamic";  // or "quasi-static" (no time histories)
@@ -28,6 +28,7 @@ struct BuffetingResult {
   Eigen::VectorXd deck_x, deck_tributary, deck_U_y;
   MonitorHistories monitor;                      // (3k) × nt
   Eigen::VectorXd monitor_x;
+  Eigen::VectorXd monitor_static;                // (3k): Φ q_static at the monitor nodes
   std::vector<std::int64_t> envelope_node_id;    // sorted by x
   Eigen::VectorXd envelope_x;
   Envelope envelope;                             // (3n) rows p, h, α per node
@@ -44,5 +45,9 @@ BuffetingResult read_buffeting_file(const std::string& path);
 // CSV along the deck: node_id,x_m, then for p_m, h_m, alpha_rad: _static,_mean,_std,_rms,_max,
 // _min,_peak (17 significant digits).
 std::string format_envelope_csv(const BuffetingResult& r);
+
+// What `wvbi buffeting` prints: static, mean, std, rms and peak of p, h, alpha at the monitor
+// nodes from statistics_from_s (a dynamic response), or the quasi-static deflection.
+std::string format_monitor_summary(const BuffetingResult& r);
 
 }  // namespace wvbi::buffeting

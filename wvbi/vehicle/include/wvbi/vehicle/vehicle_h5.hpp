@@ -11,8 +11,7 @@
 
 namespace wvbi::vehicle {
 
-inline constexpr const char* kVehicleSchema = "wvbi.vehicle";
-inline constexpr std::int64_t kVehicleSchemaVersion = 1;
+inline const h5::Schema kVehicleSchema{"wvbi.vehicle", 1};  // root attributes schema, schema_version
 
 struct VehicleFile {
   VehicleModel model;

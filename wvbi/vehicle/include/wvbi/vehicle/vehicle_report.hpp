@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "wvbi/vehicle/vehicle_h5.hpp"
 
@@ -15,5 +16,7 @@ void print_vehicle_report(std::FILE* out, const VehicleFile& v);
 // shape scaled to max |φ| = 1) and <prefix>_wheels.csv (contact points, tyre data, static load).
 // Returns the two paths written.
 std::pair<std::string, std::string> write_vehicle_csv(const VehicleFile& v, const std::string& prefix);
+// The two names write_vehicle_csv(v, prefix) writes.
+std::vector<std::string> vehicle_csv_paths(const std::string& prefix);
 
 }  // namespace wvbi::vehicle

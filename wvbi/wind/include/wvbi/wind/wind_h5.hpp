@@ -34,8 +34,4 @@ struct WindFile {
 
 WindFile read_wind_file(const std::string& path);
 
-// Flattens a canonical YAML mapping into attributes: "profile.model" -> "log", numbers as
-// doubles, lists as their YAML flow text.
-void flatten_attrs(const YAML::Node& n, const std::string& prefix, h5::Attrs& out);
-
 }  // namespace wvbi::wind

@@ -1,12 +1,12 @@
 #pragma once
-// Counter-based random phases: θ(seed, record, component, node, frequency) is a pure function
+// Counter-based random phases (shared by the wind and road generators): θ(seed, record, component, node, frequency) is a pure function
 // (SplitMix64 finaliser chain), so every β sees the same phases for the same seed (the paper
 // reuses them to compare angles) and no result depends on threads or evaluation order.
 
 #include <cstdint>
 #include <numbers>
 
-namespace wvbi::wind {
+namespace wvbi {
 
 inline std::uint64_t splitmix64(std::uint64_t z) {
   z += 0x9E3779B97F4A7C15ull;
@@ -67,4 +67,4 @@ inline void unit_phasor(double u, double& c, double& s) {
   s = ca * ks[k] + sa * kc[k];
 }
 
-}  // namespace wvbi::wind
+}  // namespace wvbi

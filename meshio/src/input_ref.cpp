@@ -1,0 +1,38 @@
+#include "meshio/input_ref.hpp"
+
+#include <fmt/format.h>
+
+namespace wvbi::config {
+
+void parse_input_ref(ConfigReader& top, const std::string& key,
+                     const std::filesystem::path& base_dir, InputRef& ref, bool required) {
+  if (!top.has(key)) {
+    if (required) top.error(key, fmt::format("missing: give {}: {{from: FILE_OR_STEP}}", key));
+    return;
+  }
+  const YAML::Node n = top.raw(key);
+  if (!n.IsMap()) {
+    top.error(key, fmt::format("expected a mapping {}: {{from: FILE_OR_STEP}}", key));
+    return;
+  }
+  ConfigReader r(n, top.file(), top.diagnostics(), key);
+  ref.from = r.string("from");
+  r.finish();
+  if (ref.from.empty()) return;
+  const std::filesystem::path candidate = base_dir / ref.from;
+  const bool looks_like_file = candidate.extension() == ".h5" || candidate.extension() == ".hdf5";
+  if (std::filesystem::is_regular_file(candidate))
+    ref.file = candidate;
+  else if (looks_like_file)
+    r.error("from", fmt::format("file '{}' does not exist", candidate.string()));
+  else
+    ref.from_step = true;  // a pipeline step; the engine supplies its output file
+}
+
+YAML::Node input_ref_yaml(const InputRef& ref) {
+  YAML::Node m(YAML::NodeType::Map);
+  m["from"] = ref.from;
+  return m;
+}
+
+}  // namespace wvbi::config
