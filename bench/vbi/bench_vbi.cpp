@@ -93,7 +93,7 @@ int main(int argc, char** argv) {
     if (smoke && c.vehicles > 1 && c.both_directions) continue;
     vbi::Scenario sc = vbi::test::one_lane(basis, 0.73);
     sc.approach_length_m = approach;
-    sc.damping_ratio = 0.01;
+    sc.damping_ratio = {0.01};
     sc.deck_wind = &wind;
     for (int k = 0; k < c.vehicles; ++k) {
       const double v = (c.both_directions && k % 2 ? -1 : 1) * c.speed_kmh / 3.6;

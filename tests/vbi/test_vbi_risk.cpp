@@ -74,7 +74,7 @@ BOOST_AUTO_TEST_CASE(no_wind_and_a_smooth_road_give_zero_risk) {
   const modal::ModalBasis basis = vbi::test::ss_beam_basis(s);
   vbi::Scenario sc = vbi::test::one_lane(basis, 0.0);
   sc.approach_length_m = 20;
-  sc.damping_ratio = 0.01;
+  sc.damping_ratio = {0.01};
   const vehicle::VehicleModel truck = vbi::test::truck13();
   sc.vehicles.push_back({truck, 0, 64.4 / 3.6, 0});
   vbi::SolverOptions opt;
@@ -105,7 +105,7 @@ BOOST_AUTO_TEST_CASE(mirrored_wind_angle_and_direction_mirror_the_run) {
   for (int k = 0; k < 2; ++k) {
     vbi::Scenario sc = vbi::test::one_lane(basis, 0.73);
     sc.approach_length_m = app;
-    sc.damping_ratio = 0.01;
+    sc.damping_ratio = {0.01};
     vbi::RoadLine minus = road(-app - 20, L + app + 20, 0.3), plus = road(-app - 20, L + app + 20, 1.7);
     sc.lanes[0].road_minus_y = k == 0 ? minus : reversed(minus);
     sc.lanes[0].road_plus_y = k == 0 ? plus : reversed(plus);

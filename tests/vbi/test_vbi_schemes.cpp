@@ -24,7 +24,7 @@ Eigen::VectorXd midspan(const BeamSpec& s, const vbi::RunResult& r) {
 vbi::RunResult run(const modal::ModalBasis& basis, const vehicle::VehicleModel& v, double speed, double dt,
                    vbi::Scheme scheme, double end = 0) {
   vbi::Scenario sc = vbi::test::one_lane(basis);
-  sc.damping_ratio = 0.02;
+  sc.damping_ratio = {0.02};
   sc.vehicles.push_back({v, 0, speed, 0});
   vbi::SolverOptions opt;
   opt.dt_s = dt;
@@ -88,4 +88,42 @@ BOOST_AUTO_TEST_CASE(coupled_is_stable_where_staggered_diverges) {
                      << " mm (static " << static_defl * 1e3 << " mm), staggered " << peak_s * 1e3 << " mm");
   BOOST_TEST(peak_c < 3 * static_defl);
   BOOST_TEST(peak_s > 1e3 * peak_c);
+}
+
+BOOST_AUTO_TEST_CASE(per_mode_damping_list) {
+  BeamSpec s;
+  s.vertical_modes = 3;
+  const modal::ModalBasis basis = vbi::test::ss_beam_basis(s);
+  const vehicle::VehicleModel v = vbi::test::sprung_mass(5750, 1595e3, 1e4);
+  vbi::SolverOptions opt;
+  opt.dt_s = 0.002;
+  opt.end_time_s = 2 * s.L / 25.0;  // the vehicle leaves; the deck then rings freely
+  auto with = [&](std::vector<double> zeta) {
+    vbi::Scenario sc = vbi::test::one_lane(basis);
+    sc.damping_ratio = std::move(zeta);
+    sc.vehicles.push_back({v, 0, 25.0, 0});
+    return vbi::run_coupled(sc, opt);
+  };
+  const std::size_t m = basis.num_modes_stored();
+  // One value per mode, all equal: exactly the run with the single value.
+  const vbi::RunResult one = with({0.02}), list = with(std::vector<double>(m, 0.02));
+  BOOST_TEST((one.q_b - list.q_b).cwiseAbs().maxCoeff() == 0.0);
+  // More damping on mode 1 only: mode 1's free vibration at the end is smaller, mode 2's the same
+  // to within what the (weak) vehicle coupling of the modes makes of it.
+  std::vector<double> zeta(m, 0.02);
+  zeta[0] = 0.2;
+  const vbi::RunResult damped = with(zeta);
+  const Eigen::Index tail = one.steps / 4;
+  const double a1 = one.q_b.col(0).tail(tail).cwiseAbs().maxCoeff();
+  const double d1 = damped.q_b.col(0).tail(tail).cwiseAbs().maxCoeff();
+  BOOST_TEST_MESSAGE("mode 1 free-vibration amplitude: zeta 2 %: " << a1 << ", zeta 20 %: " << d1);
+  BOOST_TEST(d1 < 0.2 * a1);
+  // A list of the wrong length is refused, saying both numbers.
+  try {
+    with(std::vector<double>(m + 1, 0.02));
+    BOOST_FAIL("a list of m + 1 ratios was accepted");
+  } catch (const std::invalid_argument& e) {
+    BOOST_TEST_MESSAGE(e.what());
+    BOOST_TEST(std::string(e.what()).find(std::to_string(m + 1) + " values") != std::string::npos);
+  }
 }

@@ -82,7 +82,7 @@ BOOST_AUTO_TEST_CASE(stage_run_equals_the_solver_on_the_same_scenario) {
 
   vbi::Scenario sc = vbi::test::one_lane(f.basis, 0.73);
   sc.approach_length_m = 10;
-  sc.damping_ratio = 0.01;
+  sc.damping_ratio = {0.01};
   sc.vehicles.push_back({f.truck.model, 0, -64.4 / 3.6, 0});
   sc.vehicles.push_back({f.truck.model, 0, 50 / 3.6, 1.5});
   sc.monitor_nodes = {30};

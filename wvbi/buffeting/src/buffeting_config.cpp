@@ -30,19 +30,7 @@ BuffetingConfig parse_buffeting_config(const YAML::Node& node, const std::string
   if (has_coeff) c.coefficients = aero::parse_constant_coefficients(r);
   c.deck_set = r.string("deck_set");
 
-  if (r.has("damping_ratio")) {
-    const YAML::Node d = r.raw("damping_ratio");
-    std::vector<double> v;
-    if (d.IsScalar()) {
-      v.push_back(r.number("damping_ratio", config::non_negative()));
-    } else {
-      v = r.numbers("damping_ratio", config::non_negative());
-      if (v.empty()) r.error("damping_ratio", "the list of damping ratios is empty");
-    }
-    for (double x : v)
-      if (x >= 1) r.error("damping_ratio", fmt::format("damping ratio {} >= 1 (critical)", x));
-    if (!v.empty()) c.damping_ratio = v;
-  }
+  c.damping_ratio = parse_modal_damping(r, 0.01);
   c.forces.air_density_kg_m3 = r.number("air_density_kg_m3", 1.225, config::positive());
   c.forces.force_scale = r.number("force_scale", 1.0, config::non_negative());
   c.forces.ramp_s = r.number("ramp_s", 10.0, config::non_negative());
@@ -73,6 +61,32 @@ BuffetingConfig parse_buffeting_config(const YAML::Node& node, const std::string
   if (!c.where.count("envelope_set") && c.where.count("deck_set")) c.where["envelope_set"] = c.where["deck_set"];
   r.finish();
   return c;
+}
+
+std::vector<double> parse_modal_damping(ConfigReader& r, double fallback) {
+  if (!r.has("damping_ratio")) return {fallback};
+  const YAML::Node d = r.raw("damping_ratio");
+  std::vector<double> v;
+  if (d.IsScalar()) {
+    v.push_back(r.number("damping_ratio", config::non_negative()));
+  } else {
+    v = r.numbers("damping_ratio", config::non_negative());
+    if (v.empty()) r.error("damping_ratio", "the list of damping ratios is empty");
+  }
+  for (double x : v)
+    if (x >= 1) r.error("damping_ratio", fmt::format("damping ratio {} >= 1 (critical)", x));
+  if (v.empty()) v.push_back(fallback);
+  return v;
+}
+
+Eigen::VectorXd modal_damping(const std::vector<double>& ratios, Eigen::Index modes) {
+  if (ratios.size() == 1) return Eigen::VectorXd::Constant(modes, ratios[0]);
+  if (static_cast<Eigen::Index>(ratios.size()) == modes)
+    return Eigen::Map<const Eigen::VectorXd>(ratios.data(), modes);
+  throw std::invalid_argument(fmt::format(
+      "damping_ratio has {} values but the modal basis has {} modes (give one value or one per "
+      "mode)",
+      ratios.size(), modes));
 }
 
 YAML::Node canonical_yaml(const BuffetingConfig& c) {

@@ -74,15 +74,11 @@ BuffetingResult run_buffeting(const BuffetingConfig& c, const modal::ModalBasis&
   r.config_yaml = YAML::Dump(canonical_yaml(c));
   r.beta_deg = wind.config.beta_deg;
   r.frequency_hz = basis.frequency_hz;
-  if (c.damping_ratio.size() == 1)
-    r.damping_ratio = Eigen::VectorXd::Constant(m, c.damping_ratio[0]);
-  else if (static_cast<Eigen::Index>(c.damping_ratio.size()) == m)
-    r.damping_ratio = Eigen::Map<const Eigen::VectorXd>(c.damping_ratio.data(), m);
-  else
-    throw SourceError(c.located("damping_ratio"),
-                      fmt::format("damping_ratio has {} values but the modal basis has {} modes "
-                                  "(give one value or one per mode)",
-                                  c.damping_ratio.size(), m));
+  try {
+    r.damping_ratio = modal_damping(c.damping_ratio, m);
+  } catch (const std::invalid_argument& e) {
+    throw SourceError(c.located("damping_ratio"), e.what());
+  }
   // Node sets named in the configuration, located at their key if missing.
   auto set_of = [&](const std::string& name, const std::string& key) {
     try {

@@ -15,6 +15,8 @@
 // matrix I + H Wᵀ A_b⁻¹ U of the size of the coupled contacts on the deck.
 #include "wvbi/vbi/coupled_solver.hpp"
 
+#include "wvbi/buffeting/buffeting_config.hpp"  // modal_damping
+
 #include <fmt/format.h>
 
 #include <Eigen/Dense>
@@ -125,8 +127,14 @@ RunResult run_coupled(const Scenario& sc, const SolverOptions& opt) {
 
   // Bridge block: M = I, C' = 2ζω + C_ae, K' = ω² + K_ae.
   Eigen::MatrixXd Cb = Eigen::MatrixXd::Zero(m, m), Kb = Eigen::MatrixXd::Zero(m, m);
+  Eigen::VectorXd zeta;
+  try {
+    zeta = buffeting::modal_damping(sc.damping_ratio, m);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument("vbi: " + std::string(e.what()));
+  }
   for (Eigen::Index i = 0; i < m; ++i) {
-    Cb(i, i) = 2 * sc.damping_ratio * basis.omega_rad_s[i];
+    Cb(i, i) = 2 * zeta[i] * basis.omega_rad_s[i];
     Kb(i, i) = basis.omega_rad_s[i] * basis.omega_rad_s[i];
   }
   const buffeting::ModalWindLoads* dw = sc.deck_wind;

@@ -9,6 +9,7 @@
 #include "meshio/config_reader.hpp"
 #include "meshio/input_ref.hpp"
 #include "wvbi/aero/aero_config.hpp"
+#include "wvbi/buffeting/buffeting_config.hpp"  // parse_modal_damping
 
 namespace wvbi::vbi {
 
@@ -45,7 +46,7 @@ VbiConfig parse_vbi_config(const YAML::Node& node, const std::string& file, cons
   c.force_scale = r.number("force_scale", 1.0, config::non_negative());
   c.ramp_s = r.number("ramp_s", 0.0, config::non_negative());
   c.self_excited = r.boolean("self_excited", true);
-  c.damping_ratio = r.number("damping_ratio", 0.01, {0.0, 1.0, false, true});
+  c.damping_ratio = buffeting::parse_modal_damping(r, 0.01);
   c.dt_s = r.number("dt_s", 0.01, config::positive());
   c.scheme = r.choice("scheme", {"coupled", "staggered"}, "coupled");
   c.end_time_s = r.optional_number("end_time_s", config::positive());
@@ -110,7 +111,10 @@ YAML::Node canonical_yaml(const VbiConfig& c) {
   n["air_density_kg_m3"] = c.air_density_kg_m3;
   n["approach_length_m"] = c.approach_length_m;
   n["bridge_start"] = c.bridge_start;
-  n["damping_ratio"] = c.damping_ratio;
+  if (c.damping_ratio.size() == 1)
+    n["damping_ratio"] = c.damping_ratio[0];
+  else
+    n["damping_ratio"] = c.damping_ratio;
   n["deck_set"] = c.deck_set;
   n["deck_wind"] = c.deck_wind;
   n["dt_s"] = c.dt_s;

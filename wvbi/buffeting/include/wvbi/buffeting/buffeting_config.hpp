@@ -11,6 +11,9 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
+#include "meshio/config_reader.hpp"
 #include "meshio/diagnostics.hpp"
 #include "wvbi/aero/deck_coefficients.hpp"
 #include "wvbi/buffeting/deck_wind_loads.hpp"
@@ -49,5 +52,13 @@ BuffetingConfig parse_buffeting_config(const YAML::Node& node, const std::string
 
 // Canonical YAML (defaults filled in, keys sorted): hashed by the pipeline, stored in the output.
 YAML::Node canonical_yaml(const BuffetingConfig& c);
+
+// `damping_ratio`: one modal damping ratio for every mode, or a list with one per mode, each in
+// [0, 1). Absent: {fallback}. Errors go to the reader's diagnostics.
+std::vector<double> parse_modal_damping(config::ConfigReader& r, double fallback);
+
+// The ratio of each of `modes` modes from what parse_modal_damping() gave; throws
+// std::invalid_argument (the caller adds the key's location) if a list has another length.
+Eigen::VectorXd modal_damping(const std::vector<double>& ratios, Eigen::Index modes);
 
 }  // namespace wvbi::buffeting

@@ -71,7 +71,8 @@ struct Scenario {
   // Rigid approach slab before and after the deck, along the driving direction, m: vehicles
   // start at rest on their springs with their front wheels at its far end.
   double approach_length_m = 0;
-  double damping_ratio = 0;   // modal damping ratio ζ of every bridge mode (C_b = 2ζω)
+  // Modal damping ratios ζ of the bridge (C_b = 2ζω): one for every mode, or one per mode.
+  std::vector<double> damping_ratio{0.0};
   // Deck wind (Q, C_ae, K_ae of ModalWindLoads), nullptr: none. Its record must cover the run.
   const buffeting::ModalWindLoads* deck_wind = nullptr;
   VehicleWindSource vehicle_wind;  // empty: no wind on the vehicles

@@ -41,7 +41,7 @@ struct VbiConfig {
   bool vehicle_wind = true;      // wind forces on the vehicles (Eq. 1-4)
   double air_density_kg_m3 = 1.225, force_scale = 1.0, ramp_s = 0.0;
   bool self_excited = true;
-  double damping_ratio = 0.01;
+  std::vector<double> damping_ratio{0.01};  // one value, or one per mode
   double dt_s = 0.01;
   std::string scheme = "coupled";  // coupled | staggered
   std::optional<double> end_time_s;
