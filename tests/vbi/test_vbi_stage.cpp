@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "vbi_test_models.hpp"
 #include "wvbi/vbi/coupled_solver.hpp"
@@ -105,6 +106,46 @@ BOOST_AUTO_TEST_CASE(stage_run_equals_the_solver_on_the_same_scenario) {
   BOOST_TEST(std::count(csv.begin(), csv.end(), '\n') == 3);
   BOOST_TEST_MESSAGE("stage run: " << out.run.steps << " steps, peak eta_o of the first truck " << out.risk[0].peak_o.value
                                    << " at x = " << out.risk[0].peak_o.x_ref_m << " m");
+}
+
+namespace {
+std::string file_bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+}  // namespace
+
+// run.h5 records the wind it ran under (a study groups its runs by them) and no wall-clock
+// time: two identical runs are byte-identical files.
+BOOST_AUTO_TEST_CASE(run_file_records_the_wind_and_is_reproducible_byte_for_byte) {
+  Files f;
+  Diagnostics diag;
+  const vbi::VbiConfig c = vbi::parse_vbi_config(YAML::Load(kConfig), "vbi.yaml", f.dir, diag);
+  BOOST_TEST_REQUIRE(!diag.has_errors());
+  vbi::VbiFiles files;
+  files.modes = f.dir / "modes.h5";
+  files.lane_roads = {fs::path()};
+  files.vehicles = {f.dir / "truck.h5", f.dir / "truck.h5"};
+  vbi::VbiOutput a = vbi::run_vbi(c, files);
+  BOOST_TEST(!a.wind_beta_deg.has_value());  // no wind, nothing recorded
+  vbi::write_vbi_file((f.dir / "nowind.h5").string(), a, {});
+  BOOST_TEST(!vbi::read_vbi_file((f.dir / "nowind.h5").string()).wind_record.has_value());
+
+  a.wind_beta_deg = 55.0;
+  a.wind_record = 7;
+  vbi::write_vbi_file((f.dir / "a.h5").string(), a, {});
+  vbi::VbiOutput b = vbi::run_vbi(c, files);
+  b.wind_beta_deg = 55.0;
+  b.wind_record = 7;
+  vbi::write_vbi_file((f.dir / "b.h5").string(), b, {});
+  const vbi::VbiOutput back = vbi::read_vbi_file((f.dir / "a.h5").string());
+  BOOST_TEST_REQUIRE(back.wind_beta_deg.has_value());
+  BOOST_TEST(*back.wind_beta_deg == 55.0);
+  BOOST_TEST_REQUIRE(back.wind_record.has_value());
+  BOOST_TEST(*back.wind_record == 7);
+  const std::string ba = file_bytes(f.dir / "a.h5"), bb = file_bytes(f.dir / "b.h5");
+  BOOST_TEST(ba.size() > 0u);
+  BOOST_TEST((ba == bb), "two identical runs differ in their bytes");
 }
 
 BOOST_AUTO_TEST_CASE(bad_configurations_are_located_errors) {

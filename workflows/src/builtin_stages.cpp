@@ -11,6 +11,7 @@
   X(aero)                      \
   X(vbi)                       \
   X(road)                      \
+  X(aggregate)                 \
   /* end of the list: add X(<kind>) \ lines above */
 
 namespace wvbi::workflows {

@@ -21,7 +21,7 @@ namespace {
 class VbiStage final : public Stage {
  public:
   std::string kind() const override { return "vbi"; }
-  std::string code_version() const override { return "vbi-1"; }
+  std::string code_version() const override { return "vbi-2"; }  // 2: wind_beta_deg/wind_record, no loop_wall_s in run.h5
   std::string summary() const override {
     return "vehicles crossing the bridge under wind, coupled (Eq. 17), with accident-risk ratios (Eq. 28), HDF5";
   }
@@ -85,9 +85,10 @@ class VbiStage final : public Stage {
     for (const auto& l : c.lanes) files.lane_roads.push_back(resolve_input(l.road, ctx, "vbi", "road"));
     for (const auto& v : c.vehicles) files.vehicles.push_back(resolve_input(v.vehicle, ctx, "vbi", "vehicle"));
     const vbi::VbiOutput out = vbi::run_vbi(c, files);
-    spdlog::info("vbi: {} vehicles, {} steps of {} s ({} scheme), coupled contacts <= {}: time loop {:.3f} s",
+    spdlog::info("vbi: {} vehicles, {} steps of {} s ({} scheme), coupled contacts <= {}: time loop {:.3f} s wall, "
+                 "{:.3f} s CPU",
                  out.vehicles.size(), out.run.steps, out.run.dt_s, out.scheme, out.run.max_coupled_contacts,
-                 out.run.loop_wall_s);
+                 out.run.loop_wall_s, out.run.loop_cpu_s);
     vbi::write_vbi_file(ctx.output.string(), out, ctx.provenance);
   }
 };

@@ -73,9 +73,13 @@ CriticalRange critical_range(const std::vector<AngleStatistics>& by_angle, doubl
   c.beta_max_deg = by_angle[hi].beta_deg;
   c.beta_peak_deg = by_angle[peak].beta_deg;
   c.peak_mean = top;
+  const auto& m = by_angle[peak].mean;
+  c.peak_ratio = static_cast<Ratio>(std::max_element(m.begin(), m.end()) - m.begin());
   for (const auto& a : by_angle)
-    if (std::abs(a.beta_deg - 90.0) < 1e-9 && governing_mean(a) > 0)
-      c.peak_over_crosswind = top / governing_mean(a);
+    if (std::abs(a.beta_deg - 90.0) < 1e-9) {
+      c.crosswind_mean = governing_mean(a);
+      if (governing_mean(a) > 0) c.peak_over_crosswind = top / governing_mean(a);
+    }
   return c;
 }
 

@@ -57,7 +57,9 @@ void write_vbi_file(const std::string& path, const VbiOutput& out, const h5::Pro
   p.extra["num_vehicles"] = static_cast<std::int64_t>(r.vehicles.size());
   p.extra["config"] = out.config_yaml;
   p.extra["max_coupled_contacts"] = static_cast<std::int64_t>(r.max_coupled_contacts);
-  p.extra["loop_wall_s"] = r.loop_wall_s;
+  // No wall-clock time in the file (it goes to the log): identical runs give identical bytes.
+  if (out.wind_beta_deg) p.extra["wind_beta_deg"] = *out.wind_beta_deg;
+  if (out.wind_record) p.extra["wind_record"] = *out.wind_record;
   h5::write_provenance(f, p);
   h5::write_schema(f, kVbiSchema);
   H5::Group root = f.openGroup("/");
@@ -123,6 +125,8 @@ VbiOutput read_vbi_file(const std::string& path) {
   out.mu_c = h5::attr_double(root, "mu_c");
   out.config_yaml = h5::attr_string(root, "config");
   r.max_coupled_contacts = static_cast<int>(h5::attr_int(root, "max_coupled_contacts"));
+  if (h5::has_attr(root, "wind_beta_deg")) out.wind_beta_deg = h5::attr_double(root, "wind_beta_deg");
+  if (h5::has_attr(root, "wind_record")) out.wind_record = h5::attr_int(root, "wind_record");
   const H5::Group bridge = root.openGroup("bridge");
   r.t_s = h5::read_vector(bridge, "t_s");
   r.q_b = h5::read_matrix(bridge, "q");

@@ -114,6 +114,8 @@ VbiOutput run_vbi(const VbiConfig& c, const VbiFiles& files) {
   std::vector<vehicle::VehicleWindLoads> vwind;
   if (!files.wind.empty()) {
     wf = wind::read_wind_file(files.wind.string());
+    out.wind_beta_deg = wf.config.beta_deg;
+    out.wind_record = wf.config.record;
     if (wf.t.size() < 2) throw std::invalid_argument("vbi: the wind file has fewer than 2 samples");
     if (c.deck_wind) {
       const std::vector<std::int64_t> ids = set_ids(basis, c.deck_set, "deck_set");

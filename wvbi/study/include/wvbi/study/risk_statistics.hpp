@@ -19,6 +19,7 @@ struct CrossingPeaks {
   double beta_deg = 0;
   long record = 0;
   std::array<double, 3> peak{};  // max over the crossing of η_o, η_s, η_y
+  std::array<double, 3> peak_t_s{}, peak_x_m{};  // when and where (vehicle reference x) each was
   bool accident = false;         // some η ≥ 1
   bool lift_off = false;         // some wheel with F_cZ ≤ 0
 };
@@ -42,6 +43,8 @@ struct CriticalRange {
   double beta_min_deg = 0, beta_max_deg = 0;  // contiguous range around the maximum
   double beta_peak_deg = 0;                   // β of the largest governing mean
   double peak_mean = 0;                       // that mean
+  Ratio peak_ratio = Ratio::Overturning;      // which of the three means it is
+  std::optional<double> crosswind_mean;       // governing mean at β = 90°, if 90° was computed
   // Ratio of the peak to the governing mean at β = 90° (pure cross-wind), if 90° was computed.
   std::optional<double> peak_over_crosswind;
 };

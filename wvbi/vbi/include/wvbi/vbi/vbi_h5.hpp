@@ -3,6 +3,7 @@
 // one reader; the schema version is checked on read; nothing non-finite is written.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,10 @@ struct VbiOutput {
   std::string scheme = "coupled";
   double mu_c = 0.7;
   std::string config_yaml;              // the canonical configuration
+  // Which wind field the run used (copied from the wind file's `beta_deg` and `record`), so that
+  // a study can group its runs by angle and record (aggregate stage); absent without wind.
+  std::optional<double> wind_beta_deg;
+  std::optional<std::int64_t> wind_record;
 };
 
 // Throws std::runtime_error naming the file and dataset if a value is not finite or a write fails.
