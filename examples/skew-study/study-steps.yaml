@@ -1,0 +1,83 @@
+# The steps of the paper's skew-angle study (Sect. 5-6) on the reference long bridge, shared by
+# pipeline.yaml (the full study), pipeline-x7.yaml (deck wind forces x7, Sect. 6) and small.yaml
+# (CI and the README). Each of those sets the matrix (beta_deg, record) and may override the
+# `defaults` below key by key. Keys of each kind: docs/<kind>.md. What is the paper's and what
+# is assumed: README.md beside this file.
+defaults:
+  wind:                          # Sect. 5.2
+    profile: {model: log, z0_m: 0.05, reference_speed_mps: 22.35, reference_height_m: lowest}  # Eq. (21), U_b at P19
+    turbulence: {intensity: log-law, ratios: [1.0, 0.75, 0.5]}                                # Eq. (22)
+    length_scales: {model: explicit, values_m: [139, 34.75, 13.9]}
+    spectrum: {model: kaimal, A: [6.8, 9.4, 9.4]}                                             # Eq. (23)
+    coherence: {Cx: [10, 6.5, 6.5], Cz: [10, 6.5, 3]}                                         # Eq. (8)
+    dt_s: 0.01
+    duration_s: 600
+    lags: exact
+  road:                          # Sect. 5.4, Eq. (27): ISO 8608 class A
+    class: A
+    n_min_cpm: 6.3e-4
+    n_max_cpm: 20
+    dn_cpm: 1.0e-4
+    dx_m: 0.01
+    deck_x_m: [0, 1287]
+    # ASSUMED: the paper does not state the approach slab length; the profile reaches 10 m past
+    # the crossing's 50-m approach slabs so the whole truck (8 m wheelbase) stays on it.
+    approach_m: [60, 60]
+    # The truck's path: 0.73 m from the upwind girder's centroid (y = -6.5 m), towards the
+    # bridge axis (ASSUMED side), wheel lines 2b = 2.2 m apart (Table 1).
+    wheel_lines: {centre_y_m: -5.77, half_spacing_m: 1.1, correlation: isotropic}
+  vbi:                           # Sect. 5.3-5.4 and 6
+    damping_ratio: 0.01          # xi = 1 %
+    dt_s: 0.01
+    ramp_s: 10                   # the deck wind grows over the first 10 s (Sect. 5.3)
+    approach_length_m: 50
+    force_scale: 1
+    mu_c: 0.7                    # Eq. (28)
+steps:
+  bridge:
+    kind: modal
+    model: ../long-bridge/long_bridge.inp
+    fmax_hz: 5.0                 # modes up to 5 Hz (84 in this model; the paper has 74)
+  aero:                          # sections A, B, C along the deck (Sect. 5.3, Fig. 6b)
+    # The TABLES ARE ILLUSTRATIVE (examples/aero/README.md): shaped like a twin-box deck's, not
+    # the paper's CFD values, which it does not print. alpha_s = 0 is assumed.
+    kind: aero
+    alpha_s_deg: 0
+    slope: {half_width_deg: 4, degree: 2}
+    sections:
+      - {name: A, B_m: 25.0, D_m: 4.0, csv: ../aero/tables/section_A.csv}
+      - {name: B, B_m: 25.0, D_m: 8.0, csv: ../aero/tables/section_B.csv}
+      - {name: C, B_m: 25.0, D_m: 12.0, csv: ../aero/tables/section_C.csv}
+    deck:
+      - {section: A, to: C, x_m: [469.5, 529.5]}
+      - {section: C, to: B, x_m: [529.5, 577.0]}
+      - {section: B, to: A, x_m: [577.0, 624.5]}
+      - {section: A, to: B, x_m: [624.5, 672.0]}
+      - {section: B, to: C, x_m: [672.0, 719.5]}
+      - {section: C, to: A, x_m: [719.5, 779.5]}
+      - {section: A, x_m: [0.0, 1287.0]}
+  truck:                         # the 13-DOF truck of Table 1 (sigma_1..6 assumed: docs/vehicle.md)
+    kind: vehicle
+    preset: truck-13dof
+  road:                          # one profile pair per record
+    kind: road
+    record: $record
+  wind:                          # the Sect. 5.2 field at the 110 deck wind points, per (beta, record)
+    kind: wind
+    points: {from: bridge, set: WIND_POINTS}
+    beta_deg: $beta_deg
+    record: $record
+  crossing:                      # one truck per (beta, record, speed) on the upwind girder
+    kind: vbi
+    modes: {from: bridge}
+    wind: {from: wind}
+    aero: {from: aero}
+    deck_set: DECK_UP            # the deck wind acts on the upwind girder (Sect. 5.3)
+    lanes:
+      - {name: upwind, deck_set: DECK_UP, eccentricity_m: 0.73, road: {from: road}}
+    vehicles:
+      - {vehicle: {from: truck}, lane: upwind, speed_kmh: $speed_kmh}
+    monitor_nodes: [10625]       # MIDSPAN, upwind girder, x = 624.5 m
+  risk:                          # Fig. 16: per beta, mean and std over the records
+    kind: aggregate
+    runs: {from: crossing, over: [beta_deg, record]}
