@@ -1,27 +1,42 @@
 #!/usr/bin/env bash
 # The README's main job: installs what is missing, builds the Release binary and runs the
-# bundled example: the modal basis of the three-span deck, then the example pipeline (modal
-# basis once, skew wind fields over beta x record), printing where every result went.
+# paper's skew-angle study on the reference long bridge (examples/skew-study): by default the
+# small variant (3 angles x 2 records, about a minute), with --full the whole study (19 angles x
+# 10 records of 600-s wind; see docs/performance.md for its time and ~30 GB of wind fields).
+# Prints the per-angle risk table and where every result went.
+#   scripts/main-job.sh [--full]
 set -euo pipefail
 cd "$(dirname "$0")/.."
+
+study=examples/skew-study/small.yaml
+case "${1:-}" in
+  "") ;;
+  --full) study=examples/skew-study/pipeline.yaml ;;
+  *) echo "usage: scripts/main-job.sh [--full]" >&2; exit 2 ;;
+esac
 
 scripts/install-deps.sh
 cmake --preset release >/dev/null
 cmake --build --preset release -j "$(nproc)" --target wvbi
 wvbi=build/release/bin/wvbi
-out=out/example
+name=$(basename "$study" .yaml)
+out=out/$name
 mkdir -p "$out"
 
 "$wvbi" --version
 echo
-echo "== modal basis of examples/deck/three_span_deck.inp"
-"$wvbi" modal examples/deck/three_span_deck.inp --fmax 5 --set DECK \
-  -o "$out/deck_modes.h5" --csv "$out/deck_modes.csv"
+echo "== the skew-angle study $study (cached tasks are not re-run)"
+"$wvbi" run "$study"
 echo
-echo "== example pipeline examples/pipeline/skew-study.yaml (cached tasks are not re-run)"
-"$wvbi" run examples/pipeline/skew-study.yaml
-"$wvbi" status examples/pipeline/skew-study.yaml --paths
+echo "== results"
+"$wvbi" status "$study" --paths
+"$wvbi" regress "$study" --csv "$out"
 echo
-echo "main job: modal basis in $out/deck_modes.h5 and $out/deck_modes.csv;"
-echo "          pipeline outputs listed above (store examples/pipeline/.wvbi/,"
-echo "          lock file examples/pipeline/skew-study.lock); formats in docs/formats.md"
+for csv in "$out"/risk*.csv; do
+  echo "== peak risk ratios per beta (mean, std, max over records; paper Fig. 16): $csv"
+  column -s, -t < "$csv" 2>/dev/null || cat "$csv"
+done
+echo
+echo "main job: study outputs listed above (store examples/skew-study/.wvbi/, lock file"
+echo "          examples/skew-study/$name.lock); per-beta risk table and key figures in $out/;"
+echo "          formats in docs/formats.md, what the study finds in docs/study.md"

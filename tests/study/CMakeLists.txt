@@ -1,3 +1,5 @@
 wvbi_add_test(test_study_statistics LABELS unit SOURCES test_risk_statistics.cpp LIBS wvbi_study)
 wvbi_add_test(test_study_html LABELS unit SOURCES test_html_report.cpp LIBS wvbi_study)
 wvbi_add_test(test_study_regression LABELS unit SOURCES test_regression.cpp LIBS wvbi_study)
+wvbi_add_test(test_study_aggregate LABELS unit SOURCES test_aggregate.cpp LIBS wvbi_study)
+wvbi_add_test(test_skew_study_small LABELS integration SOURCES test_skew_study_small.cpp LIBS wvbi_study TIMEOUT 600)

@@ -16,6 +16,7 @@ void add_wind_check_command(CLI::App&, CommandSet&);
 void add_modal_command(CLI::App&, CommandSet&);
 void add_vehicle_command(CLI::App&, CommandSet&);
 void add_vehicle_wind_command(CLI::App&, CommandSet&);
+void add_regress_command(CLI::App&, CommandSet&);
 
 // Only subcommands that really work are listed.
 const std::vector<CommandAdder>& command_adders() {
@@ -34,6 +35,7 @@ const std::vector<CommandAdder>& command_adders() {
       add_modal_command,
       add_vehicle_command,
       add_vehicle_wind_command,
+      add_regress_command,
   };
   return adders;
 }
