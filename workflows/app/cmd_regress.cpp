@@ -1,5 +1,5 @@
 #include "commands.hpp"
-#include "workflows/pipeline/run.hpp"
+#include "workflows/pipeline/regress.hpp"
 
 namespace wvbi::app {
 

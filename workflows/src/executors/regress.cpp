@@ -7,7 +7,7 @@
 
 #include "meshio/atomic_file.hpp"
 #include "workflows/pipeline/executor.hpp"
-#include "workflows/pipeline/run.hpp"
+#include "workflows/pipeline/regress.hpp"
 #include "wvbi/study/aggregate.hpp"
 #include "wvbi/study/key_figures.hpp"
 #include "wvbi/study/regression.hpp"
