@@ -2,7 +2,7 @@
 # pipeline.yaml (the full study), pipeline-x7.yaml (deck wind forces x7, Sect. 6) and small.yaml
 # (CI and the README). Each of those sets the matrix (beta_deg, record) and may override the
 # `defaults` below key by key. Keys of each kind: docs/<kind>.md. What is the paper's and what
-# is assumed: README.md beside this file.
+# is assumed: docs/study.md, "The study".
 defaults:
   wind:                          # Sect. 5.2
     profile: {model: log, z0_m: 0.05, reference_speed_mps: 22.35, reference_height_m: lowest}  # Eq. (21), U_b at P19
