@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <string>
 
 #include "wvbi/study/aggregate.hpp"
 #include "wvbi/vbi/vbi_h5.hpp"
@@ -105,7 +106,7 @@ BOOST_AUTO_TEST_CASE(statistics_per_beta_from_run_files_and_round_trip) {
   BOOST_TEST(a.critical.beta_peak_deg == 45.0);
   BOOST_TEST(a.critical.beta_min_deg == 45.0);
   BOOST_TEST(a.critical.beta_max_deg == 45.0);
-  BOOST_TEST(a.critical.peak_ratio == study::Ratio::Yaw);
+  BOOST_TEST(study::kRatioNames[static_cast<std::size_t>(a.critical.peak_ratio)] == std::string("eta_y"));  // Ratio has no operator<<
   BOOST_TEST_REQUIRE(a.critical.peak_over_crosswind.has_value());
   BOOST_TEST(*a.critical.peak_over_crosswind == 1.8, boost::test_tools::tolerance(1e-14));
 
