@@ -68,10 +68,8 @@ vehicles:
 monitor_nodes: [31]
 )";
 
-}  // namespace
-
-BOOST_AUTO_TEST_CASE(stage_run_equals_the_solver_on_the_same_scenario) {
-  Files f;
+// The stage's path: kConfig parsed as the stage parses it, run on the fixture's files.
+vbi::VbiOutput run_stage_config(const Files& f) {
   Diagnostics diag;
   const vbi::VbiConfig c = vbi::parse_vbi_config(YAML::Load(kConfig), "vbi.yaml", f.dir, diag);
   BOOST_TEST_REQUIRE(!diag.has_errors());
@@ -79,7 +77,14 @@ BOOST_AUTO_TEST_CASE(stage_run_equals_the_solver_on_the_same_scenario) {
   files.modes = f.dir / "modes.h5";
   files.lane_roads = {fs::path()};
   files.vehicles = {f.dir / "truck.h5", f.dir / "truck.h5"};
-  const vbi::VbiOutput out = vbi::run_vbi(c, files);
+  return vbi::run_vbi(c, files);
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(stage_run_equals_the_solver_on_the_same_scenario) {
+  Files f;
+  const vbi::VbiOutput out = run_stage_config(f);
 
   vbi::Scenario sc = vbi::test::one_lane(f.basis, 0.73);
   sc.approach_length_m = 10;
@@ -119,14 +124,7 @@ std::string file_bytes(const fs::path& p) {
 // time: two identical runs are byte-identical files.
 BOOST_AUTO_TEST_CASE(run_file_records_the_wind_and_is_reproducible_byte_for_byte) {
   Files f;
-  Diagnostics diag;
-  const vbi::VbiConfig c = vbi::parse_vbi_config(YAML::Load(kConfig), "vbi.yaml", f.dir, diag);
-  BOOST_TEST_REQUIRE(!diag.has_errors());
-  vbi::VbiFiles files;
-  files.modes = f.dir / "modes.h5";
-  files.lane_roads = {fs::path()};
-  files.vehicles = {f.dir / "truck.h5", f.dir / "truck.h5"};
-  vbi::VbiOutput a = vbi::run_vbi(c, files);
+  vbi::VbiOutput a = run_stage_config(f);
   BOOST_TEST(!a.wind_beta_deg.has_value());  // no wind, nothing recorded
   vbi::write_vbi_file((f.dir / "nowind.h5").string(), a, {});
   BOOST_TEST(!vbi::read_vbi_file((f.dir / "nowind.h5").string()).wind_record.has_value());
@@ -134,7 +132,7 @@ BOOST_AUTO_TEST_CASE(run_file_records_the_wind_and_is_reproducible_byte_for_byte
   a.wind_beta_deg = 55.0;
   a.wind_record = 7;
   vbi::write_vbi_file((f.dir / "a.h5").string(), a, {});
-  vbi::VbiOutput b = vbi::run_vbi(c, files);
+  vbi::VbiOutput b = run_stage_config(f);
   b.wind_beta_deg = 55.0;
   b.wind_record = 7;
   vbi::write_vbi_file((f.dir / "b.h5").string(), b, {});
