@@ -17,8 +17,10 @@ AggregateConfig parse_aggregate_config(const YAML::Node& params, const std::stri
                                        const std::filesystem::path& base_dir, Diagnostics& diag) {
   AggregateConfig c;
   config::ConfigReader r(params, file, diag, "aggregate");
+  // raw() of a missing key is a null node, not an undefined one: ask has() first.
+  const bool given = r.has("runs");
   const YAML::Node runs = r.raw("runs");
-  if (!runs) {
+  if (!given) {
     r.error("", "missing required key 'runs' ({from: STEP, over: [beta_deg, record]} in a "
                 "pipeline, or a list of run.h5 files)");
   } else if (runs.IsMap()) {
