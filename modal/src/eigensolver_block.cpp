@@ -58,15 +58,15 @@ Eigenpairs block_lanczos(const ShiftedPencil& pencil, const ShiftedFactor& facto
     ++out.operator_applications;
     deflate(v);
   };
-  // v against the first `upto` basis columns, twice (classical Gram–Schmidt is as stable as the
-  // modified one when repeated); returns the first coefficients summed in `coef`.
-  const auto orthogonalise = [&](VectorXd& v, Index upto, VectorXd& coef) {
-    coef.setZero(upto);
-    if (upto == 0) return;
+  // v against basis columns [from, upto), twice (classical Gram–Schmidt is as stable as the
+  // modified one when repeated); returns the coefficients summed in `coef`.
+  const auto orthogonalise = [&](VectorXd& v, Index from, Index upto, VectorXd& coef) {
+    coef.setZero(upto - from);
+    if (upto == from) return;
     for (int pass = 0; pass < 2; ++pass) {
       mw.noalias() = M * v;
-      h.noalias() = V.leftCols(upto).transpose() * mw;
-      v.noalias() -= V.leftCols(upto) * h;
+      h.noalias() = V.middleCols(from, upto - from).transpose() * mw;
+      v.noalias() -= V.middleCols(from, upto - from) * h;
       coef += h;
     }
   };
@@ -75,15 +75,27 @@ Eigenpairs block_lanczos(const ShiftedPencil& pencil, const ShiftedFactor& facto
   // vanishes (the block Krylov space lost rank: an invariant subspace, or dependent directions)
   // is replaced by a fresh random vector orthogonal to everything, with a zero on Bmat's
   // diagonal, so the block keeps its size and the recurrence stays exact.
+  // W is already M-orthogonal to V[:, :k] (two block passes), so each column is orthogonalised
+  // against the block's earlier columns only (intra-block CGS2: O(n b²) per block instead of
+  // O(n k b)); only a column that lost more than half its norm there, whose rounding error
+  // relative to V[:, :k] grew by as much, is passed against the whole basis once more.
   const auto close_block = [&](Index k) {
     Bmat.setZero();
     for (Index c = 0; c < b; ++c) {
       w = W.col(c);
-      VectorXd coef;
-      orthogonalise(w, k + c, coef);
-      Bmat.col(c).head(c) = coef.tail(c);
       mw.noalias() = M * w;
-      const double norm = std::sqrt(std::max(w.dot(mw), 0.0));
+      const double before = std::sqrt(std::max(w.dot(mw), 0.0));
+      VectorXd coef, extra;
+      orthogonalise(w, k, k + c, coef);
+      Bmat.col(c).head(c) = coef;
+      mw.noalias() = M * w;
+      double norm = std::sqrt(std::max(w.dot(mw), 0.0));
+      if (norm < 0.5 * before && norm > 1e-10 * ref[c]) {
+        orthogonalise(w, 0, k + c, extra);
+        Bmat.col(c).head(c) += extra.tail(c);
+        mw.noalias() = M * w;
+        norm = std::sqrt(std::max(w.dot(mw), 0.0));
+      }
       if (norm > 1e-10 * ref[c] && norm > 0) {
         V.col(k + c) = w / norm;
         Bmat(c, c) = norm;
@@ -91,7 +103,7 @@ Eigenpairs block_lanczos(const ShiftedPencil& pencil, const ShiftedFactor& facto
       }
       for (int attempt = 0; attempt < 3; ++attempt) {
         fresh(w);
-        orthogonalise(w, k + c, coef);
+        orthogonalise(w, 0, k + c, coef);
         mw.noalias() = M * w;
         const double fn = std::sqrt(std::max(w.dot(mw), 0.0));
         if (fn > 0) {

@@ -1,6 +1,7 @@
 #include "eigensolver_ldlt.hpp"
 
 #include <fmt/format.h>
+#include <suitesparse/cholmod.h>
 
 #include <algorithm>
 #include <cmath>
@@ -119,15 +120,95 @@ ShiftedPencil::ShiftedPencil(const SpMat& K, const SpMat& M) : n_(K.rows()) {
       }
     if (used > 0) mean_diagonal_ratio_ = sum / used;
   }
-  // The symbolic factor in the permuted (natural) order, copied by every factorisation.
-  const Eigen::VectorXd values =
-      Eigen::Map<const Eigen::VectorXd>(K_lower_.valuePtr(), K_lower_.nonZeros()) + M_lower_values_;
-  cholmod_common c{};
-  symbolic_.reset(analyse(K_lower_, values, CHOLMOD_NATURAL, c));
-  cholmod_finish(&c);
-  const int* identity = static_cast<const int*>(symbolic_->Perm);
-  for (Eigen::Index i = 0; i < n_; ++i)
-    if (identity[i] != i) throw std::logic_error("eigensolver: CHOLMOD reordered a pre-ordered pencil");
+  build_ldl_pattern();
+}
+
+// The pattern of L (natural order: the pencil is pre-ordered) by the elimination tree, as in
+// T. A. Davis, "Algorithm 849: A concise sparse Cholesky factorization package", ACM TOMS 31
+// (2005) 587-591 (LDL's ldl_symbolic), extended to record, once, every index the up-looking
+// numeric factorisation will touch: L by columns (row indices ascending), L by rows (column
+// indices in the topological order the numeric pass needs them) and, for each row entry, its
+// slot in the column form. A factorisation at a new shift then only computes values.
+void ShiftedPencil::build_ldl_pattern() {
+  const auto n = static_cast<int>(n_);
+  auto& Up_ = ldl_.Up;
+  auto& Ui_ = ldl_.Ui;
+  auto& Uk_ = ldl_.Uk;
+  auto& Um_ = ldl_.Um;
+  auto& Lp_ = ldl_.Lp;
+  auto& Li_ = ldl_.Li;
+  auto& Rp_ = ldl_.Rp;
+  auto& Ri_ = ldl_.Ri;
+  auto& Rslot_ = ldl_.Rslot;
+  // Upper triangle by columns (= the lower triangle by rows), with K and M values.
+  const int* Ap = K_lower_.outerIndexPtr();
+  const int* Ai = K_lower_.innerIndexPtr();
+  const double* Kx = K_lower_.valuePtr();
+  const double* Mx = M_lower_values_.data();
+  Up_.assign(static_cast<std::size_t>(n) + 1, 0);
+  for (int j = 0; j < n; ++j)
+    for (int p = Ap[j]; p < Ap[j + 1]; ++p) ++Up_[static_cast<std::size_t>(Ai[p]) + 1];
+  for (int k = 0; k < n; ++k) Up_[k + 1] += Up_[k];
+  const auto nnz_a = static_cast<std::size_t>(Up_[n]);
+  Ui_.resize(nnz_a);
+  Uk_.resize(nnz_a);
+  Um_.resize(nnz_a);
+  {
+    std::vector<int> next(Up_.begin(), Up_.end() - 1);
+    for (int j = 0; j < n; ++j)  // columns in order: each upper column gets its rows ascending
+      for (int p = Ap[j]; p < Ap[j + 1]; ++p) {
+        const int q = next[static_cast<std::size_t>(Ai[p])]++;
+        Ui_[q] = j;
+        Uk_[q] = Kx[p];
+        Um_[q] = Mx[p];
+      }
+  }
+  // Elimination tree and column counts (ldl_symbolic).
+  std::vector<int> parent(static_cast<std::size_t>(n), -1), flag(static_cast<std::size_t>(n), -1),
+      count(static_cast<std::size_t>(n), 0);
+  for (int k = 0; k < n; ++k) {
+    flag[k] = k;
+    for (int p = Up_[k]; p < Up_[k + 1]; ++p)
+      for (int i = Ui_[p]; i < k && flag[i] != k; i = parent[i]) {
+        if (parent[i] == -1) parent[i] = k;
+        ++count[i];
+        flag[i] = k;
+      }
+  }
+  Lp_.assign(static_cast<std::size_t>(n) + 1, 0);
+  for (int j = 0; j < n; ++j) Lp_[j + 1] = Lp_[j] + count[j];
+  const auto nnz_l = static_cast<std::size_t>(Lp_[n]);
+  Li_.resize(nnz_l);
+  Rp_.assign(static_cast<std::size_t>(n) + 1, 0);
+  Ri_.resize(nnz_l);
+  Rslot_.resize(nnz_l);
+  // Row patterns in the order of ldl_numeric: for each entry of column k of the upper
+  // triangle, the path up the tree to a node already visited, stacked so that every node
+  // comes after its descendants.
+  std::fill(flag.begin(), flag.end(), -1);
+  std::vector<int> filled(static_cast<std::size_t>(n), 0), stack(static_cast<std::size_t>(n));
+  std::size_t r = 0;
+  for (int k = 0; k < n; ++k) {
+    int top = n;
+    flag[k] = k;
+    for (int p = Up_[k]; p < Up_[k + 1]; ++p) {
+      int len = 0;
+      for (int i = Ui_[p]; flag[i] != k; i = parent[i]) {
+        stack[len++] = i;
+        flag[i] = k;
+      }
+      while (len > 0) stack[--top] = stack[--len];
+    }
+    for (int t = top; t < n; ++t) {
+      const int i = stack[t];
+      const int slot = Lp_[i] + filled[i]++;
+      Li_[slot] = k;
+      Ri_[r] = i;
+      Rslot_[r++] = slot;
+    }
+    Rp_[k + 1] = static_cast<int>(r);
+  }
+  if (r != nnz_l) throw std::logic_error("eigensolver: LDLᵀ row and column patterns disagree");
 }
 
 void ShiftedPencil::to_original_order(Eigen::MatrixXd& vectors) const {
@@ -139,106 +220,73 @@ void ShiftedPencil::to_original_order(Eigen::MatrixXd& vectors) const {
   }
 }
 
-namespace {
-
-// One CHOLMOD numeric factorisation, released on every path out.
-struct CholmodRun {
-  cholmod_common common{};
-  cholmod_factor* L = nullptr;
-  CholmodRun() { start_simplicial(common, CHOLMOD_GIVEN); }
-  ~CholmodRun() {
-    if (L) cholmod_free_factor(&L, &common);
-    cholmod_finish(&common);
-  }
-  CholmodRun(const CholmodRun&) = delete;
-  CholmodRun& operator=(const CholmodRun&) = delete;
-};
-
-}  // namespace
-
-void ShiftedPencil::FreeFactor::operator()(cholmod_factor* L) const {
-  cholmod_common c{};
-  cholmod_start(&c);
-  cholmod_free_factor(&L, &c);
-  cholmod_finish(&c);
-}
-
 ShiftedFactor::ShiftedFactor(const ShiftedPencil& pencil, double sigma, bool for_solves)
-    : n_(pencil.size()), sigma_(sigma) {
-  const SpMat& Kl = pencil.K_lower();
-  Eigen::VectorXd values =
-      Eigen::Map<const Eigen::VectorXd>(Kl.valuePtr(), Kl.nonZeros()) - sigma * pencil.M_lower_values();
-  cholmod_sparse A = view_lower(Kl, values.data());
-  CholmodRun run;
-  run.L = cholmod_copy_factor(const_cast<cholmod_factor*>(pencil.symbolic()), &run.common);
-  const bool ok = run.L && run.common.status >= CHOLMOD_OK && cholmod_factorize(&A, run.L, &run.common);
-  if (!ok || run.common.status < CHOLMOD_OK)
-    throw std::runtime_error(fmt::format("eigensolver: CHOLMOD LDLᵀ of K − σM failed at σ = {:.9g} (status {})",
-                                         sigma, run.common.status));
-  const cholmod_factor& L = *run.L;
-  if (L.is_ll || L.is_super) throw std::runtime_error("eigensolver: CHOLMOD did not keep a simplicial LDLᵀ");
-
-  // Diagonal of A in factor order, to judge each pivot relative to its own scale.
-  const int* Ap = Kl.outerIndexPtr();
-  const int* Ai = Kl.innerIndexPtr();
-  Eigen::VectorXd diag = Eigen::VectorXd::Zero(n_);
-  for (Eigen::Index j = 0; j < n_; ++j)
-    for (int k = Ap[j]; k < Ap[j + 1]; ++k)
-      if (Ai[k] == j) diag[j] = std::abs(values[k]);
-  const int* Lp = static_cast<const int*>(L.p);
-  const int* Li = static_cast<const int*>(L.i);
-  const int* Lnz = static_cast<const int*>(L.nz);
-  const double* Lx = static_cast<const double*>(L.x);
-  const int* Lperm = static_cast<const int*>(L.Perm);
+    : n_(pencil.size()), sigma_(sigma), pattern_(&pencil.ldl()) {
+  // Up-looking LDLᵀ (ldl_numeric of Davis 2005) on the pattern the pencil recorded: row k of
+  // L from the sparse triangular solve L(0:k,0:k) D y = A(0:k, k), values of A = K − σM formed
+  // on the fly. No pivoting, as CHOLMOD's simplicial LDLᵀ: the signs of D are the inertia.
+  const LdlPattern& s = *pattern_;
+  const int n = static_cast<int>(n_);
+  const int* Up = s.Up.data();
+  const int* Ui = s.Ui.data();
+  const double* Uk = s.Uk.data();
+  const double* Um = s.Um.data();
+  const int* Lp = s.Lp.data();
+  const int* Li = s.Li.data();
+  const int* Rp = s.Rp.data();
+  const int* Ri = s.Ri.data();
+  const int* Rslot = s.Rslot.data();
+  Lx_.resize(s.Li.size());
+  if (for_solves) Rx_.resize(s.Ri.size());
+  inv_d_.resize(static_cast<std::size_t>(n));
+  std::vector<double> y(static_cast<std::size_t>(n), 0.0);
+  double* Lx = Lx_.data();
+  double* Rx = for_solves ? Rx_.data() : nullptr;
+  double* inv_d = inv_d_.data();
   // A pivot this small relative to its diagonal means σ is within rounding of an eigenvalue:
   // its sign carries no information, so it is reported instead of counted.
   const double near_zero = 1e3 * std::numeric_limits<double>::epsilon();
   inertia_.min_abs_pivot_ratio = std::numeric_limits<double>::infinity();
-  for (Eigen::Index j = 0; j < n_; ++j) {
-    const double d = Lx[Lp[j]];
-    const double scale = std::max(diag[Lperm[j]], std::numeric_limits<double>::min());
-    const double ratio = std::abs(d) / scale;
+  for (int k = 0; k < n; ++k) {
+    double akk = 0;
+    for (int p = Up[k]; p < Up[k + 1]; ++p) {
+      const double a = Uk[p] - sigma * Um[p];
+      y[Ui[p]] += a;
+      if (Ui[p] == k) akk = a;
+    }
+    double d = y[k];
+    y[k] = 0;
+    for (int t = Rp[k]; t < Rp[k + 1]; ++t) {
+      const int i = Ri[t];
+      const double yi = y[i];
+      y[i] = 0;
+      const int slot = Rslot[t];
+      for (int p = Lp[i]; p < slot; ++p) y[Li[p]] -= Lx[p] * yi;
+      const double lki = yi * inv_d[i];
+      d -= lki * yi;
+      Lx[slot] = lki;
+      if (Rx) Rx[t] = lki;
+    }
+    const double ratio = std::abs(d) / std::max(std::abs(akk), std::numeric_limits<double>::min());
     inertia_.min_abs_pivot_ratio = std::min(inertia_.min_abs_pivot_ratio, ratio);
-    if (ratio <= near_zero || d == 0.0)
+    if (d == 0.0 || !std::isfinite(d)) {
+      // σ is an eigenvalue (or the pencil overflowed): the factor is unusable for solves and
+      // for counting, which the zero count tells the caller.
+      inertia_.zero = std::max<long long>(inertia_.zero + 1, 1);
+      break;
+    }
+    if (ratio <= near_zero)
       ++inertia_.zero;
     else if (d < 0)
       ++inertia_.negative;
     else
       ++inertia_.positive;
+    inv_d[k] = 1.0 / d;
   }
-  // CHOLMOD stops at an exactly zero pivot (σ is an eigenvalue): the factor is then unusable
-  // both for solves and for counting, which the zero count tells the caller.
-  if (static_cast<Eigen::Index>(L.minor) < n_) inertia_.zero = std::max<long long>(inertia_.zero, 1);
-  if (inertia_.zero > 0 || !for_solves) return;  // never solved with: keep nothing
-
-  // L without its diagonal, twice: by rows (Rp_, Ri_, Rx_) for the forward pass and by columns
-  // (Lp_, Li_, Lx_) for the backward one, so both are gathers (dot products) rather than
-  // scatters, whose store-to-load chains are what a solve with 2.5 entries per column waits on.
-  // 1/D is kept so the diagonal solve folds into the backward pass.
-  Lp_.resize(static_cast<std::size_t>(n_) + 1);
-  Rp_.assign(static_cast<std::size_t>(n_) + 1, 0);
-  Lp_[0] = 0;
-  for (Eigen::Index j = 0; j < n_; ++j) {
-    Lp_[j + 1] = Lp_[j] + Lnz[j] - 1;
-    for (int p = Lp[j] + 1; p < Lp[j] + Lnz[j]; ++p) ++Rp_[static_cast<std::size_t>(Li[p]) + 1];
-  }
-  for (Eigen::Index i = 0; i < n_; ++i) Rp_[i + 1] += Rp_[i];
-  const auto nnz = static_cast<std::size_t>(Lp_[n_]);
-  Li_.resize(nnz);
-  Lx_.resize(nnz);
-  Ri_.resize(nnz);
-  Rx_.resize(nnz);
-  inv_d_.resize(static_cast<std::size_t>(n_));
-  std::vector<int> fill(Rp_.begin(), Rp_.end() - 1);
-  for (Eigen::Index j = 0; j < n_; ++j) {
-    inv_d_[j] = 1.0 / Lx[Lp[j]];
-    for (int p = Lp[j] + 1, q = Lp_[j]; p < Lp[j] + Lnz[j]; ++p, ++q) {
-      Li_[q] = Li[p];
-      Lx_[q] = Lx[p];
-      const int r = fill[static_cast<std::size_t>(Li[p])]++;
-      Ri_[r] = static_cast<int>(j);
-      Rx_[r] = Lx[p];
-    }
+  if (inertia_.zero > 0 || !for_solves) {  // never solved with: keep nothing
+    std::vector<double>().swap(Lx_);
+    std::vector<double>().swap(Rx_);
+    std::vector<double>().swap(inv_d_);
   }
 }
 
@@ -250,11 +298,11 @@ void ShiftedFactor::sweep(double* y, int cols) const {
   // compiler, which must assume it aliases the y[j] being read.
   constexpr int R = B > 0 ? B : 1;
   const int b = B > 0 ? B : cols;
-  const int* Rp = Rp_.data();
-  const int* Ri = Ri_.data();
+  const int* Rp = pattern_->Rp.data();
+  const int* Ri = pattern_->Ri.data();
   const double* Rx = Rx_.data();
-  const int* Lp = Lp_.data();
-  const int* Li = Li_.data();
+  const int* Lp = pattern_->Lp.data();
+  const int* Li = pattern_->Li.data();
   const double* Lx = Lx_.data();
   if constexpr (B > 0) {
     for (Eigen::Index i = 0; i < n_; ++i) {  // L z = y, row by row

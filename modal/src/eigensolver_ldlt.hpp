@@ -1,17 +1,18 @@
 #pragma once
-// Simplicial LDLᵀ factorisations of the shifted pencil K − σM with CHOLMOD (private to modal/).
-// One object serves both as the shift-invert operator of the Lanczos solver and, through the
-// signs of D, as the Sturm sequence count at σ (Sylvester's law of inertia). LDLᵀ rather than
-// LLᵀ because K − σM is indefinite for any shift inside the spectrum.
+// Simplicial LDLᵀ factorisations of the shifted pencil K − σM (private to modal/). One object
+// serves both as the shift-invert operator of the Lanczos solver and, through the signs of D,
+// as the Sturm sequence count at σ (Sylvester's law of inertia). LDLᵀ rather than LLᵀ because
+// K − σM is indefinite for any shift inside the spectrum.
 //
-// The fill-reducing ordering (AMD) and the symbolic analysis are computed once per pencil
-// (ShiftedPencil) and copied by every factorisation at every shift; each factorisation owns its
-// own cholmod_common, so factorisations at different shifts may run on different threads.
-// Solves do not go through cholmod_solve: ShiftedFactor keeps L and D in its own packed arrays
-// and solves a block of right-hand sides in one sweep over L (interleaved storage), which is
-// what a block Lanczos step needs (the sweep is memory-bound: b vectors cost little more than one).
-
-#include <suitesparse/cholmod.h>
+// The fill-reducing ordering (CHOLMOD's AMD) and the whole pattern of L (by columns and by rows,
+// LdlPattern) are computed once per pencil (ShiftedPencil); a factorisation at a shift only
+// computes values, with an up-looking LDLᵀ over that pattern (T. A. Davis, ACM TOMS 31 (2005)
+// 587-591). CHOLMOD's numeric factorisation copied its symbolic factor, transposed A and
+// allocated its workspace at every shift, which at 166,000 DOF took most of a factorisation's
+// time and churned ~30 MB of fresh (page-faulted) memory per shift. Factorisations at different
+// shifts may run on different threads (the pattern is shared read-only). ShiftedFactor solves a
+// block of right-hand sides in one sweep over L (interleaved storage), which is what a block
+// Lanczos step needs (the sweep is memory-bound: b vectors cost little more than one).
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
@@ -22,6 +23,17 @@
 namespace wvbi::modal::detail {
 
 using SpMat = Eigen::SparseMatrix<double>;
+
+// The pattern of L for the pencil's order (no diagonal: L is unit lower triangular), shared by
+// all factorisations. Column form: column j's rows Li[Lp[j]..Lp[j+1]) ascending. Row form: row
+// k's columns Ri[Rp[k]..Rp[k+1]) in the topological order of the up-looking factorisation, and
+// Rslot[t] the position of row entry t in the column form. Up/Ui/Uk/Um: the upper triangle of
+// A by columns with the values of K and M (A = K − σM is formed per shift).
+struct LdlPattern {
+  std::vector<int> Up, Ui;
+  std::vector<double> Uk, Um;
+  std::vector<int> Lp, Li, Rp, Ri, Rslot;
+};
 
 // K and M symmetrically permuted into the fill-reducing order (AMD + etree postorder) of
 // their common pattern, so that every factorisation's own order is the identity and solves
@@ -44,8 +56,8 @@ class ShiftedPencil {
   const std::vector<int>& ordering() const { return perm_; }
   // Rows of vectors of the permuted problem put back in the caller's order, in place.
   void to_original_order(Eigen::MatrixXd& vectors) const;
-  // The symbolic simplicial LDLᵀ (pattern only, natural order) every factorisation copies.
-  const cholmod_factor* symbolic() const { return symbolic_.get(); }
+  // The pattern of L every factorisation fills (natural order: the pencil is pre-ordered).
+  const LdlPattern& ldl() const { return ldl_; }
   // Scale of the eigenvalues for "small" and "rounding": the mean of K_ii / M_ii over DOFs that
   // carry both (roughly the middle of the discrete spectrum). Throws if M has no positive
   // diagonal entry.
@@ -60,10 +72,8 @@ class ShiftedPencil {
   Eigen::VectorXd M_lower_values_;
   std::vector<int> perm_;
   std::optional<double> mean_diagonal_ratio_;
-  struct FreeFactor {
-    void operator()(cholmod_factor* L) const;
-  };
-  std::unique_ptr<cholmod_factor, FreeFactor> symbolic_;
+  LdlPattern ldl_;
+  void build_ldl_pattern();
 };
 
 struct Inertia {
@@ -75,8 +85,8 @@ struct Inertia {
 
 class ShiftedFactor {
  public:
-  // Factorises K − σM. Throws std::runtime_error if CHOLMOD fails (out of memory). A pivot within
-  // rounding of zero (σ on an eigenvalue) shows as inertia().zero > 0: the caller moves σ.
+  // Factorises K − σM. A pivot within rounding of zero (σ on an eigenvalue) shows as
+  // inertia().zero > 0: the caller moves σ (such a factor is not usable for solves).
   // `for_solves` false: only the inertia is wanted (a Sturm count), L is not kept.
   ShiftedFactor(const ShiftedPencil& pencil, double sigma, bool for_solves = true);
   ShiftedFactor(const ShiftedFactor&) = delete;
@@ -99,9 +109,9 @@ class ShiftedFactor {
   Eigen::Index n_ = 0;
   double sigma_ = 0;
   Inertia inertia_;
-  // K − σM = L D Lᵀ in the pencil's order: L without its unit diagonal by columns (Lp_, Li_,
-  // Lx_) and by rows (Rp_, Ri_, Rx_), and 1/D.
-  std::vector<int> Lp_, Li_, Rp_, Ri_;
+  // K − σM = L D Lᵀ in the pencil's order: the values of L without its unit diagonal by
+  // columns (Lx_) and by rows (Rx_) on the pencil's LdlPattern, and 1/D.
+  const LdlPattern* pattern_ = nullptr;
   std::vector<double> Lx_, Rx_, inv_d_;
   mutable std::vector<double> work_;  // n x cols, interleaved (row-major)
 };

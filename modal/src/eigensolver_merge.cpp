@@ -27,10 +27,14 @@ Eigen::MatrixXd blocked_quadratic(const SpMat& A, const Eigen::MatrixXd& phi, in
     Eigen::MatrixXd Aphi(r1 - r0, phi.cols());
     advise_huge_pages(Aphi);
     Aphi.noalias() = A.middleCols(r0, r1 - r0).transpose() * phi;
-    part[b].noalias() = phi.middleRows(r0, r1 - r0).transpose() * Aphi;
+    // The lower triangle only (the product is symmetric): half the flops, which matter for
+    // 1,000 modes (n m² = 1.6e10 multiply-adds at 16,000 DOF).
+    part[b].setZero(phi.cols(), phi.cols());
+    part[b].triangularView<Eigen::Lower>() += phi.middleRows(r0, r1 - r0).transpose() * Aphi;
   });
   Eigen::MatrixXd sum = part[0];
   for (Eigen::Index b = 1; b < blocks; ++b) sum += part[static_cast<std::size_t>(b)];
+  sum.triangularView<Eigen::StrictlyUpper>() = sum.transpose();
   return sum;
 }
 

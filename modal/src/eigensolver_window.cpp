@@ -108,11 +108,13 @@ WindowResult solve_window(const ShiftedPencil& pencil, const Window& window, dou
     settings.window_lo = window.lo;
     settings.window_hi = window.hi;
     settings.needed_in_window = window.expected;
+    const auto t_run = std::chrono::steady_clock::now();
     const Eigenpairs run = lanczos_nearest(pencil, *factor, settings, found.phi, workspace);
     result.pairs.operator_applications += run.operator_applications;
     found.add(run, window.lo, window.hi);
-    spdlog::debug("eigensolver: window [{}, {}) single-vector run: {} of {} found", show(window.lo),
-                  show(window.hi), found.count(), window.expected);
+    spdlog::debug("eigensolver: window [{}, {}) single-vector run: {} of {} found ({} solves, {:.3f} s)",
+                  show(window.lo), show(window.hi), found.count(), window.expected, run.operator_applications,
+                  seconds_since(t_run));
   }
 
   // 2. Block Lanczos on what is missing, the found pairs locked: the deficit d bounds the
@@ -132,6 +134,7 @@ WindowResult solve_window(const ShiftedPencil& pencil, const Window& window, dou
     b.window_lo = lo;
     b.window_hi = hi;
     b.needed_in_window = missing;
+    const auto t_run = std::chrono::steady_clock::now();
     const Eigenpairs run = block_lanczos(pencil, f, b, found.phi, workspace);
     result.pairs.operator_applications += run.operator_applications;
     result.pairs.restarts += 1;
@@ -139,8 +142,10 @@ WindowResult solve_window(const ShiftedPencil& pencil, const Window& window, dou
     ++result.block_runs;
     result.max_block = std::max(result.max_block, b.block);
     found.add(run, lo, hi);
-    spdlog::debug("eigensolver: window [{}, {}) block run (b = {}, σ = {}): {} of {} found", show(lo), show(hi),
-                  b.block, show(f.sigma()), run.lambda.size(), missing);
+    spdlog::debug("eigensolver: window [{}, {}) block run (b = {}, basis {}, σ = {}): {} of {} found ({} solves, "
+                  "{:.3f} s)",
+                  show(lo), show(hi), b.block, b.max_basis, show(f.sigma()), run.lambda.size(), missing,
+                  run.operator_applications, seconds_since(t_run));
   };
   for (int attempt = 0; attempt < 3 && found.count() < window.expected; ++attempt)
     block_run(*factor, window.lo, window.hi, window.expected - found.count(), attempt);
