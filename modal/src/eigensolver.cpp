@@ -155,10 +155,10 @@ struct Solver {
     // (new boundaries counted in parallel) for a few rounds, so no Krylov basis grows large.
     // A window narrower than 1e-7 relative is a cluster (or an exact multiple eigenvalue) that
     // no cut can split: it is left to the block runs of solve_window().
-    // The first rounds split every window above the target; later ones only those a
-    // single-vector run would not take (more than 2x the target: clusters), so ordinary decks
-    // keep few, full windows (each window costs a factorisation and its edge pairs).
-    for (int round = 0; round < 16 && !fresh.empty(); ++round) {
+    // (Ten rounds at most: cutting a dense cluster finer puts the shifts of its windows so near
+    // it that a block run's Ritz pairs no longer converge there, measured on the 180-span
+    // viaduct: 179 eigenvalues within 3e-7 relative.)
+    for (int round = 0; round < 10 && !fresh.empty(); ++round) {
       const std::vector<long long> c = sturm_many(fresh);
       for (std::size_t k = 0; k < fresh.size(); ++k) {
         const auto at = std::upper_bound(bounds.begin(), bounds.end(), fresh[k]) - bounds.begin();
@@ -167,7 +167,7 @@ struct Solver {
       }
       fresh.clear();
       for (std::size_t k = 0; k + 1 < bounds.size(); ++k)
-        if (counts[k + 1] - counts[k] > (round < 3 ? modes_per_slice : 2 * modes_per_slice) &&
+        if (counts[k + 1] - counts[k] > modes_per_slice &&
             !(std::isfinite(bounds[k]) && bounds[k + 1] - bounds[k] < 1e-7 * std::abs(bounds[k + 1]))) {
           const double left = std::isfinite(bounds[k]) ? bounds[k] : base;
           const double b = from_t(0.5 * (to_t(left) + to_t(bounds[k + 1])));
@@ -295,9 +295,7 @@ struct Solver {
       count_hi = sturm(hi);
     }
     // Too generous a bound wastes Lanczos work: tighten it a little by bisection in λ^p.
-    // (Up to 30 halvings: a dense cluster across mode N, e.g. identical spans, would otherwise
-    // put up to a whole cluster of unwanted pairs into the windows.)
-    for (int step = 0; step < 30 && count_hi > N + N / 4 + 4; ++step) {
+    for (int step = 0; step < 4 && count_hi > N + N / 4 + 4; ++step) {
       const double mid = std::pow(0.5 * (std::pow(under, p) + std::pow(hi, p)), 1.0 / p);
       const long long c = sturm(mid);
       if (c >= N) {

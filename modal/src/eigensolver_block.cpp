@@ -138,14 +138,24 @@ Eigenpairs block_lanczos(const ShiftedPencil& pencil, const ShiftedFactor& facto
     MW.noalias() = M * W;
     for (Index c = 0; c < b; ++c) ref[c] = std::sqrt(std::max(W.col(c).dot(MW.col(c)), 0.0));
     deflate(W);
-    // Full reorthogonalisation against the whole basis, as two block Gram–Schmidt passes
-    // (GEMM): their first coefficients are the new column block of T.
+    // Full reorthogonalisation against the whole basis (and the locked set), as block
+    // Gram–Schmidt passes (GEMM): at least two, more while a pass still cancels much of a
+    // column (DGKS test, η = 1/√2, per column). Inside a tight cluster C = (K − σM)⁻¹M
+    // amplifies directions already in the basis by up to 1e8, so the new block is mostly
+    // cancelled and two passes leave it visibly non-orthogonal; close_block() relies on this.
     H.setZero(k, b);
-    for (int pass = 0; pass < 2; ++pass) {
-      if (pass > 0 || locked.cols() > 0) MW.noalias() = M * W;
+    VectorXd last = ref, now(b);
+    for (int pass = 0; pass < 5; ++pass) {
+      if (pass > 0) deflate(W);
+      MW.noalias() = M * W;
       H2.noalias() = V.leftCols(k).transpose() * MW;
       W.noalias() -= V.leftCols(k) * H2;
       H += H2;
+      MW.noalias() = M * W;
+      for (Index c = 0; c < b; ++c) now[c] = std::sqrt(std::max(W.col(c).dot(MW.col(c)), 0.0));
+      const bool kept = (now.array() >= std::sqrt(0.5) * last.array()).all();
+      last = now;
+      if (pass >= 1 && kept) break;
     }
     T.block(0, k - b, k, b) = H;
     close_block(k);

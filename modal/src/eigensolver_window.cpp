@@ -131,8 +131,10 @@ WindowResult solve_window(const ShiftedPencil& pencil, const Window& window, dou
         std::min<long long>(max_basis, std::max<long long>(6 * b.block, 3 * (window.expected + 4) + 4 * b.block)));
     b.tolerance = tolerance;
     b.seed = seed + 7919u * static_cast<std::uint64_t>(attempt + 1);
-    b.window_lo = lo;
-    b.window_hi = hi;
+    // Every converged pair of the whole window counts, not only those of [lo, hi): inside a
+    // cluster the pairs nearest a sub-window's shift often lie just across its boundary.
+    b.window_lo = window.lo;
+    b.window_hi = window.hi;
     b.needed_in_window = missing;
     const auto t_run = std::chrono::steady_clock::now();
     const Eigenpairs run = block_lanczos(pencil, f, b, found.phi, workspace);
@@ -141,14 +143,20 @@ WindowResult solve_window(const ShiftedPencil& pencil, const Window& window, dou
     ++result.reruns;
     ++result.block_runs;
     result.max_block = std::max(result.max_block, b.block);
-    found.add(run, lo, hi);
+    const long long before = found.count();
+    found.add(run, window.lo, window.hi);
     spdlog::debug("eigensolver: window [{}, {}) block run (b = {}, basis {}, σ = {}): {} of {} found ({} solves, "
                   "{:.3f} s)",
                   show(lo), show(hi), b.block, b.max_basis, show(f.sigma()), run.lambda.size(), missing,
                   run.operator_applications, seconds_since(t_run));
+    return found.count() - before;
   };
-  for (int attempt = 0; attempt < 3 && found.count() < window.expected; ++attempt)
-    block_run(*factor, window.lo, window.hi, window.expected - found.count(), attempt);
+  // At the window's own shift while runs make progress: each locks the pairs nearest σ it
+  // converged (a cluster of 100+ nearly equal eigenvalues takes one run per block of them);
+  // new shifts only once a run at σ finds nothing more.
+  const long long max_attempts = 3 + window.expected / 2;
+  for (int attempt = 0; attempt < max_attempts && found.count() < window.expected; ++attempt)
+    if (block_run(*factor, window.lo, window.hi, window.expected - found.count(), attempt) == 0 && attempt >= 2) break;
   factor.reset();
   if (found.count() < window.expected) {
     // New shifts: bisect the window by Sturm counts down to the sub-windows that still miss
