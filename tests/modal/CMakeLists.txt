@@ -26,3 +26,9 @@ target_include_directories(test_modal_eigensolver_family PRIVATE "${PROJECT_SOUR
 wvbi_add_test(test_modal_zero_modes LABELS unit SOURCES test_zero_modes.cpp
   "${PROJECT_SOURCE_DIR}/bench/modal/viaduct_generator.cpp" LIBS modal fmt::fmt)
 target_include_directories(test_modal_zero_modes PRIVATE "${PROJECT_SOURCE_DIR}/bench/modal")
+# The own LDLᵀ factorisation of K − σM against CHOLMOD's on the deck family (issue 11).
+wvbi_add_test(test_modal_ldlt_factor LABELS unit SOURCES test_ldlt_factor.cpp
+  "${PROJECT_SOURCE_DIR}/bench/modal/viaduct_generator.cpp" "${PROJECT_SOURCE_DIR}/bench/modal/deck_generator.cpp"
+  LIBS modal fmt::fmt)
+target_include_directories(test_modal_ldlt_factor PRIVATE "${PROJECT_SOURCE_DIR}/bench/modal"
+  "${PROJECT_SOURCE_DIR}/modal/src")
