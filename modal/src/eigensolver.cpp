@@ -83,7 +83,7 @@ struct Solver {
     Eigenpairs run;
     // A longer run if the spectrum there is too dense for the default subspace.
     // (Within the memory bound: what converged is enough, the Sturm counts and windows do the rest.)
-    const Eigen::Index cap = std::min<Eigen::Index>(basis_cap(pencil.size(), 1), pencil.size() - 1);
+    const Eigen::Index cap = std::min<Eigen::Index>(basis_cap(pencil.size(), 1) - 1, pencil.size() - 1);  // V: steps + 1
     for (Eigen::Index steps = 2 * s.nev + 12;; steps *= 2) {
       s.max_steps = static_cast<int>(std::min<Eigen::Index>(steps, cap));
       run = lanczos_nearest(pencil, *factor, s, Eigen::MatrixXd(pencil.size(), 0), workspace);

@@ -21,7 +21,7 @@ using Eigen::VectorXd;
 }  // namespace
 
 Eigenpairs block_lanczos(const ShiftedPencil& pencil, const ShiftedFactor& factor, const BlockSettings& settings,
-                         const MatrixXd& locked, LanczosWorkspace& workspace) {
+                         const Eigen::Ref<const MatrixXd>& locked, LanczosWorkspace& workspace) {
   const Index n = pencil.size();
   const SpMat& M = pencil.M();
   const Index free_dim = n - locked.cols();
@@ -34,19 +34,21 @@ Eigenpairs block_lanczos(const ShiftedPencil& pencil, const ShiftedFactor& facto
   // n x (m_max + b) doubles, in the calling thread's reused workspace.
   const Index cap = m_max + b;
   Eigen::Map<MatrixXd> V(workspace.reserve(static_cast<std::size_t>(n) * static_cast<std::size_t>(cap)), n, cap);
-  const MatrixXd Mlocked = M * locked;
   MatrixXd T = MatrixXd::Zero(cap, cap);  // Vᵀ M C V, block tridiagonal up to rounding
   MatrixXd W(n, b), MW(n, b), MQ(n, b), H, H2, Bmat(b, b);
   VectorXd w(n), mw(n), h, h2, ref(b);
   std::mt19937_64 rng(settings.seed);
   std::uniform_real_distribution<double> uniform(-0.5, 0.5);
 
-  // The locked eigenvectors out of X (CGS2 in the M inner product).
+  // The locked eigenvectors out of X (CGS2 in the M inner product). M X rather than a stored
+  // M·locked: one sparse product per pass instead of a second copy of the locked set.
+  MatrixXd MX, coef_locked;
   const auto deflate = [&](auto&& X) {
     if (locked.cols() == 0) return;
     for (int pass = 0; pass < 2; ++pass) {
-      const MatrixXd c = Mlocked.transpose() * X;
-      X.noalias() -= locked * c;
+      MX.noalias() = M * X;
+      coef_locked.noalias() = locked.transpose() * MX;
+      X.noalias() -= locked * coef_locked;
     }
   };
   // A random vector through C (so in the range of C: no component along M's null space).
@@ -137,18 +139,21 @@ Eigenpairs block_lanczos(const ShiftedPencil& pencil, const ShiftedFactor& facto
     out.operator_applications += b;
     MW.noalias() = M * W;
     for (Index c = 0; c < b; ++c) ref[c] = std::sqrt(std::max(W.col(c).dot(MW.col(c)), 0.0));
-    deflate(W);
-    // Full reorthogonalisation against the whole basis (and the locked set), as block
-    // Gram–Schmidt passes (GEMM): at least two, more while a pass still cancels much of a
-    // column (DGKS test, η = 1/√2, per column). Inside a tight cluster C = (K − σM)⁻¹M
-    // amplifies directions already in the basis by up to 1e8, so the new block is mostly
-    // cancelled and two passes leave it visibly non-orthogonal; close_block() relies on this.
+    // Full reorthogonalisation against the whole basis and the locked set together, as block
+    // classical Gram–Schmidt passes (GEMM) over their union: at least two, more while a pass
+    // still cancels much of a column (DGKS test, η = 1/√2, per column). Inside a tight cluster
+    // C = (K − σM)⁻¹M amplifies directions already in the basis by up to 1e8, so the new block
+    // is mostly cancelled and two passes leave it visibly non-orthogonal; close_block() relies
+    // on this. (The locked set used to get two passes of its own before every basis pass: with
+    // the 180-span viaduct's 179 locked vectors that was most of a block step.)
     H.setZero(k, b);
     VectorXd last = ref, now(b);
-    for (int pass = 0; pass < 5; ++pass) {
-      if (pass > 0) deflate(W);
-      MW.noalias() = M * W;
+    for (int pass = 0; pass < 5; ++pass) {  // MW = M W on entry to every pass
       H2.noalias() = V.leftCols(k).transpose() * MW;
+      if (locked.cols() > 0) {
+        coef_locked.noalias() = locked.transpose() * MW;
+        W.noalias() -= locked * coef_locked;
+      }
       W.noalias() -= V.leftCols(k) * H2;
       H += H2;
       MW.noalias() = M * W;

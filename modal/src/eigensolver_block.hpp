@@ -33,6 +33,6 @@ struct BlockSettings {
 // `locked` (n x k, M-orthonormal, projected out of the operator). May return fewer than needed
 // if the basis bound is reached first; the caller decides by Sturm counts.
 Eigenpairs block_lanczos(const ShiftedPencil& pencil, const ShiftedFactor& factor, const BlockSettings& settings,
-                         const Eigen::MatrixXd& locked, LanczosWorkspace& workspace);
+                         const Eigen::Ref<const Eigen::MatrixXd>& locked, LanczosWorkspace& workspace);
 
 }  // namespace wvbi::modal::detail

@@ -13,20 +13,17 @@ namespace wvbi::modal::detail {
 
 namespace {
 
-// Removes from u its M-components along the columns of X (with MX = M X): two passes of
-// classical Gram–Schmidt, which is as stable as modified G–S and runs as GEMV. The first
-// pass's coefficients are returned in `h` (the Lanczos recurrence needs them).
-void cgs2(const Eigen::MatrixXd& X, const Eigen::MatrixXd& MX, Eigen::VectorXd& u,
-          Eigen::VectorXd& h, Eigen::VectorXd& h2) {
-  if (X.cols() == 0) {
-    h.resize(0);
-    return;
+// Removes from u its M-components along the columns of X: two passes of classical
+// Gram–Schmidt, which is as stable as modified G–S and runs as GEMV. M u is formed per pass
+// (`mu` is workspace) instead of keeping M X, which would double the memory of X.
+void cgs2(const Eigen::Ref<const Eigen::MatrixXd>& X, const SpMat& M, Eigen::VectorXd& u, Eigen::VectorXd& mu,
+          Eigen::VectorXd& h) {
+  if (X.cols() == 0) return;
+  for (int pass = 0; pass < 2; ++pass) {
+    mu.noalias() = M * u;
+    h.noalias() = X.transpose() * mu;
+    u.noalias() -= X * h;
   }
-  h.noalias() = MX.transpose() * u;
-  u.noalias() -= X * h;
-  h2.noalias() = MX.transpose() * u;
-  u.noalias() -= X * h2;
-  h += h2;
 }
 
 }  // namespace
@@ -112,7 +109,7 @@ double* LanczosWorkspace::reserve(std::size_t doubles) {
 }
 
 Eigenpairs lanczos_nearest(const ShiftedPencil& pencil, const ShiftedFactor& factor,
-                           const LanczosSettings& settings, const Eigen::MatrixXd& locked,
+                           const LanczosSettings& settings, const Eigen::Ref<const Eigen::MatrixXd>& locked,
                            LanczosWorkspace& workspace) {
   const Eigen::Index n = pencil.size();
   const SpMat& M = pencil.M();
@@ -123,7 +120,6 @@ Eigenpairs lanczos_nearest(const ShiftedPencil& pencil, const ShiftedFactor& fac
   Eigen::Index m = settings.max_steps > 0 ? settings.max_steps : 3 * nev + 10;
   m = std::min(std::max(m, nev + 2), free_dim);
 
-  const Eigen::MatrixXd Mlocked = M * locked;
   // The Lanczos basis, uninitialised (no memset), in the thread's reused workspace on
   // transparent huge pages: on the reference VM each 4 KiB page fault costs ~17 µs. M·V is
   // not kept: one more sparse product per step costs about what streaming M·V through the
@@ -131,7 +127,7 @@ Eigenpairs lanczos_nearest(const ShiftedPencil& pencil, const ShiftedFactor& fac
   const std::size_t need = static_cast<std::size_t>(n) * static_cast<std::size_t>(m + 1);
   Eigen::Map<Eigen::MatrixXd> V(workspace.reserve(need), n, m + 1);
   Eigen::VectorXd alpha(m), beta(m);
-  Eigen::VectorXd u(n), mu(n), mv(n), h, h2, hl, hl2;  // mv = M v_j
+  Eigen::VectorXd u(n), mu(n), mv(n), h, hl;  // mv = M v_j
 
   // Start: a fixed-seed random vector mapped into the range of C (which removes the null space
   // of a singular M), M-orthogonal to the locked vectors.
@@ -143,7 +139,7 @@ Eigenpairs lanczos_nearest(const ShiftedPencil& pencil, const ShiftedFactor& fac
     mu.noalias() = M * r;
     factor.solve(mu.data(), u.data());
     ++out.operator_applications;
-    cgs2(locked, Mlocked, u, hl, hl2);
+    cgs2(locked, M, u, mu, hl);
     mu.noalias() = M * u;
     const double b = std::sqrt(std::max(u.dot(mu), 0.0));
     if (!(b > 0)) return out;
@@ -195,7 +191,7 @@ Eigenpairs lanczos_nearest(const ShiftedPencil& pencil, const ShiftedFactor& fac
     // u = C v_j = (K − σM)⁻¹ M v_j, then full M-orthogonalisation against V and the locked set.
     factor.solve(mv.data(), u.data());
     ++out.operator_applications;
-    cgs2(locked, Mlocked, u, hl, hl2);
+    cgs2(locked, M, u, mu, hl);
     // Three-term recurrence first, then one full Gram–Schmidt pass against all of V, repeated
     // only if it cancelled much (Daniel–Gragg–Kaufman–Stewart test with η = 1/√2): the full
     // pass then only removes rounding-level loss of orthogonality, and one pass suffices.

@@ -61,10 +61,12 @@ int drop_ghosts(const ShiftedPencil& pencil, Eigenpairs& pairs);
 
 // Eigenpairs nearest the factor's shift. `locked` (n x k, M-orthonormal eigenvectors already
 // found, may be empty) is projected out, so a rerun finds the ones a previous run missed
-// (repeated or tightly clustered eigenvalues). Returns the converged pairs only, which may be
+// (repeated or tightly clustered eigenvalues); M·locked is not formed (it would double the
+// memory of a large locked set, 238 MB for the 180-span viaduct's cluster): each projection
+// multiplies the vector by M instead. Returns the converged pairs only, which may be
 // fewer than nev; the caller decides, by Sturm counts, whether anything is missing.
 Eigenpairs lanczos_nearest(const ShiftedPencil& pencil, const ShiftedFactor& factor,
-                           const LanczosSettings& settings, const Eigen::MatrixXd& locked,
+                           const LanczosSettings& settings, const Eigen::Ref<const Eigen::MatrixXd>& locked,
                            LanczosWorkspace& workspace);
 
 }  // namespace wvbi::modal::detail

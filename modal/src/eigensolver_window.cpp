@@ -52,26 +52,34 @@ std::unique_ptr<ShiftedFactor> regular_factor(const ShiftedPencil& pencil, doubl
 
 namespace {
 
-// The pairs of the window found so far (kept M-orthonormal: each run deflates the ones before).
+// The pairs of the window found so far (kept M-orthonormal: each run deflates the ones before),
+// in storage for the window's Sturm count allocated once: growing it run by run copied the whole
+// set each time (old and new copies at once: 2 x 238 MB in the 180-span viaduct's cluster), and
+// the window's result is this storage itself, sorted in place.
 struct Found {
   Eigen::VectorXd lambda;
   Eigen::MatrixXd phi;
+  Eigen::Index used = 0;
+  Found(Eigen::Index n, long long expected) : lambda(expected), phi(n, expected) { advise_huge_pages(phi); }
   void add(const Eigenpairs& p, double lo, double hi) {
     Eigen::Index in = 0;
     for (Eigen::Index k = 0; k < p.lambda.size(); ++k) in += (p.lambda[k] >= lo && p.lambda[k] < hi);
-    const Eigen::Index old = lambda.size();
-    lambda.conservativeResize(old + in);
-    phi.conservativeResize(p.phi.rows(), old + in);
-    for (Eigen::Index k = 0, c = old; k < p.lambda.size(); ++k)
+    if (used + in > phi.cols()) {  // more than the Sturm count (duplicates): the window fails later
+      lambda.conservativeResize(used + in);
+      phi.conservativeResize(p.phi.rows(), used + in);
+    }
+    for (Eigen::Index k = 0; k < p.lambda.size(); ++k)
       if (p.lambda[k] >= lo && p.lambda[k] < hi) {
-        lambda[c] = p.lambda[k];
-        phi.col(c++) = p.phi.col(k);
+        lambda[used] = p.lambda[k];
+        phi.col(used++) = p.phi.col(k);
       }
   }
-  long long count() const { return lambda.size(); }
+  long long count() const { return used; }
   long long count_in(double lo, double hi) const {
-    return (lambda.array() >= lo && lambda.array() < hi).count();
+    return (lambda.head(used).array() >= lo && lambda.head(used).array() < hi).count();
   }
+  // The found pairs: the leading columns (no copy).
+  Eigen::Ref<const Eigen::MatrixXd> locked() const { return phi.leftCols(used); }
 };
 
 }  // namespace
@@ -96,20 +104,19 @@ WindowResult solve_window(const ShiftedPencil& pencil, const Window& window, dou
   //    spectrum of simple eigenvalues (most windows of most decks); it sees one vector of every
   //    eigenspace only. A window that slicing could not cut below kClusterWindow eigenvalues is a
   //    cluster: it goes straight to a block run (step 2) with a block as large as the window.
-  Found found;
-  found.phi.resize(pencil.size(), 0);
+  Found found(pencil.size(), window.expected);
   constexpr long long kClusterWindow = 16;
   if (window.expected <= kClusterWindow) {
     LanczosSettings settings;
     settings.nev = static_cast<int>(window.expected + std::max<long long>(4, window.expected / 5 + 2));
-    settings.max_steps = static_cast<int>(std::min<Eigen::Index>(3 * settings.nev + 10, max_basis));
+    settings.max_steps = static_cast<int>(std::min<Eigen::Index>(3 * settings.nev + 10, max_basis - 1));  // V: steps + 1
     settings.tolerance = tolerance;
     settings.seed = seed;
     settings.window_lo = window.lo;
     settings.window_hi = window.hi;
     settings.needed_in_window = window.expected;
     const auto t_run = std::chrono::steady_clock::now();
-    const Eigenpairs run = lanczos_nearest(pencil, *factor, settings, found.phi, workspace);
+    const Eigenpairs run = lanczos_nearest(pencil, *factor, settings, found.locked(), workspace);
     result.pairs.operator_applications += run.operator_applications;
     found.add(run, window.lo, window.hi);
     spdlog::debug("eigensolver: window [{}, {}) single-vector run: {} of {} found ({} solves, {:.3f} s)",
@@ -127,6 +134,9 @@ WindowResult solve_window(const ShiftedPencil& pencil, const Window& window, dou
     // bound: at least four block steps fit; a run that reaches the bound locks what converged
     // and the next run goes on from there.
     b.block = static_cast<int>(std::clamp<long long>(missing, 2, std::max<Eigen::Index>(2, max_basis / 4)));
+    // (V holds max_basis + block columns. Taking the block out of the cap instead was tried: on
+    // the 180-span viaduct the basis fell from 75 to 57 columns, three block steps of 18, and
+    // no run converged anything inside its 179-eigenvalue cluster.)
     b.max_basis = static_cast<int>(
         std::min<long long>(max_basis, std::max<long long>(6 * b.block, 3 * (window.expected + 4) + 4 * b.block)));
     b.tolerance = tolerance;
@@ -137,7 +147,7 @@ WindowResult solve_window(const ShiftedPencil& pencil, const Window& window, dou
     b.window_hi = window.hi;
     b.needed_in_window = missing;
     const auto t_run = std::chrono::steady_clock::now();
-    const Eigenpairs run = block_lanczos(pencil, f, b, found.phi, workspace);
+    const Eigenpairs run = block_lanczos(pencil, f, b, found.locked(), workspace);
     result.pairs.operator_applications += run.operator_applications;
     result.pairs.restarts += 1;
     ++result.reruns;
@@ -198,18 +208,37 @@ WindowResult solve_window(const ShiftedPencil& pencil, const Window& window, dou
         "--solver spectra)",
         found.count(), window.expected, show(window.lo), show(window.hi), result.block_runs, result.max_block,
         result.new_shifts));
-  // The window's pairs, ascending, in one copy.
+  // The window's pairs, ascending: sorted in place (cycles of the permutation, one column of
+  // scratch) and handed over without a copy (count == expected == the storage's size here).
   std::vector<Eigen::Index> order(static_cast<std::size_t>(found.count()));
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(),
                    [&](Eigen::Index a, Eigen::Index b) { return found.lambda[a] < found.lambda[b]; });
-  result.pairs.lambda.resize(found.count());
-  result.pairs.phi.resize(pencil.size(), found.count());
-  advise_huge_pages(result.pairs.phi);
-  for (std::size_t c = 0; c < order.size(); ++c) {
-    result.pairs.lambda[static_cast<Eigen::Index>(c)] = found.lambda[order[c]];
-    result.pairs.phi.col(static_cast<Eigen::Index>(c)) = found.phi.col(order[c]);
+  {
+    std::vector<bool> done(order.size(), false);
+    Eigen::VectorXd scratch(pencil.size());
+    for (std::size_t start = 0; start < order.size(); ++start) {
+      if (done[start] || order[start] == static_cast<Eigen::Index>(start)) continue;
+      // Position c takes the pair now at order[c]: follow the cycle from `start`.
+      const double lambda0 = found.lambda[static_cast<Eigen::Index>(start)];
+      scratch = found.phi.col(static_cast<Eigen::Index>(start));
+      std::size_t c = start;
+      for (;;) {
+        done[c] = true;
+        const auto src = static_cast<std::size_t>(order[c]);
+        if (src == start) {
+          found.lambda[static_cast<Eigen::Index>(c)] = lambda0;
+          found.phi.col(static_cast<Eigen::Index>(c)) = scratch;
+          break;
+        }
+        found.lambda[static_cast<Eigen::Index>(c)] = found.lambda[static_cast<Eigen::Index>(src)];
+        found.phi.col(static_cast<Eigen::Index>(c)) = found.phi.col(static_cast<Eigen::Index>(src));
+        c = src;
+      }
+    }
   }
+  result.pairs.lambda = std::move(found.lambda);
+  result.pairs.phi = std::move(found.phi);
   result.lanczos_s = seconds_since(t0);
   return result;
 }
