@@ -89,6 +89,15 @@ BOOST_AUTO_TEST_CASE(same_seed_same_profile_whatever_else_changes) {
   const RoadProfile t = generate_road(base, 11, 4);
   BOOST_TEST(t.r[0] == a.r[0]);  // bitwise, whatever the thread count
   BOOST_TEST(t.r[1] == a.r[1]);
+  // The FFT buffers are reused from call to call (dirty): after a slope-on call of the same
+  // length has used four of them, the profile is still the same bits.
+  RoadConfig with_slope = base;
+  with_slope.slope = true;
+  const RoadProfile ws = generate_road(with_slope, 12, 2);
+  BOOST_TEST(ws.r[0] != a.r[0]);
+  const RoadProfile again = generate_road(base, 11, 2);
+  BOOST_TEST(again.r[0] == a.r[0]);
+  BOOST_TEST(again.r[1] == a.r[1]);
 
   // Same phases at the same frequency whatever the band (indexed by round(n/dn)).
   const RoadPhases p1 = road_phases(11, 0, 0.063, 0.01, 10);

@@ -18,6 +18,7 @@
 #include <thread>
 #include <tuple>
 #include <utility>
+#include <vector>
 
 #include "wvbi/road/road_spectrum.hpp"
 #include "meshio/library_locks.hpp"
@@ -67,14 +68,55 @@ PlanCache& plan_cache() {
   return cache;
 }
 
-struct FftwBuffer {
-  explicit FftwBuffer(std::size_t n)
-      : data(static_cast<fftw_complex*>(fftw_malloc(sizeof(fftw_complex) * n))) {
-    if (!data) throw std::runtime_error("road: out of memory for the FFT buffer");
+// FFT buffers reused across calls of the process (an ensemble of records, a sweep): a fresh
+// 16-MB buffer per series and call cost more than its transform, in page faults on first touch
+// (glibc maps blocks this large anew each time). At most kKept buffers stay allocated between
+// calls (4 = one slope-on profile); a buffer's contents are rewritten entirely by every call.
+class BufferPool {
+ public:
+  static constexpr std::size_t kKept = 4;
+  ~BufferPool() {
+    for (auto& [n, p] : free_) fftw_free(p);
   }
-  ~FftwBuffer() { fftw_free(data); }
+  fftw_complex* take(std::size_t n) {
+    {
+      const std::lock_guard lock(mutex_);
+      for (auto it = free_.begin(); it != free_.end(); ++it)
+        if (it->first == n) {
+          fftw_complex* p = it->second;
+          free_.erase(it);
+          return p;
+        }
+    }
+    auto* p = static_cast<fftw_complex*>(fftw_malloc(sizeof(fftw_complex) * n));
+    if (!p) throw std::runtime_error("road: out of memory for the FFT buffer");
+    return p;
+  }
+  void give_back(std::size_t n, fftw_complex* p) {
+    const std::lock_guard lock(mutex_);
+    if (free_.size() >= kKept) {  // keep the most recent sizes
+      fftw_free(free_.front().second);
+      free_.erase(free_.begin());
+    }
+    free_.emplace_back(n, p);
+  }
+
+ private:
+  std::mutex mutex_;
+  std::vector<std::pair<std::size_t, fftw_complex*>> free_;
+};
+
+BufferPool& buffer_pool() {
+  static BufferPool pool;
+  return pool;
+}
+
+struct FftwBuffer {
+  explicit FftwBuffer(std::size_t n) : size(n), data(buffer_pool().take(n)) {}
+  ~FftwBuffer() { buffer_pool().give_back(size, data); }
   FftwBuffer(const FftwBuffer&) = delete;
   FftwBuffer& operator=(const FftwBuffer&) = delete;
+  std::size_t size;
   fftw_complex* data;
 };
 
