@@ -4,7 +4,7 @@
 // self-excited terms on. Wind generation is excluded from the timings. For each case (β and the
 // envelope node set) it prints the wall and CPU time of the response (loads, integration,
 // monitor + envelopes), the memory it added (peak RSS increase) and the output file size.
-//   bench_buffeting [--modes 74] [--duration 600] [--smoke]
+//   bench_buffeting [--modes 74] [--duration 600] [--threads 2] [--smoke]
 #include <malloc.h>
 #include <sys/resource.h>
 #include <unistd.h>
@@ -77,6 +77,7 @@ int main(int argc, char** argv) {
   bool smoke = false;
   int modes = 74;
   double duration = 600;
+  int threads = 2;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&] { return i + 1 < argc ? std::string(argv[++i]) : std::string("0"); };
@@ -86,6 +87,8 @@ int main(int argc, char** argv) {
       modes = std::stoi(next());
     else if (a == "--duration")
       duration = std::stod(next());
+    else if (a == "--threads")
+      threads = std::stoi(next());
     else {
       std::fprintf(stderr, "unknown option %s\n", a.c_str());
       return 2;
@@ -103,8 +106,8 @@ int main(int argc, char** argv) {
   eo.num_modes = modes;
   const modal::EigenResult eig = modal::solve_eigenproblem(sys.K, sys.M, eo);
   const modal::ModalBasis basis = modal::make_modal_basis(model, sys, eig);
-  std::printf("bench_buffeting: %s, %zu modes (%.3f-%.3f Hz), modal solve %.2f s (not timed below)\n",
-              deck.c_str(), basis.num_modes_stored(), basis.frequency_hz(0),
+  std::printf("bench_buffeting: %d threads, %s, %zu modes (%.3f-%.3f Hz), modal solve %.2f s (not timed below)\n",
+              threads, deck.c_str(), basis.num_modes_stored(), basis.frequency_hz(0),
               basis.frequency_hz(basis.frequency_hz.size() - 1),
               std::chrono::duration<double>(std::chrono::steady_clock::now() - tm0).count());
   std::map<std::int64_t, Eigen::Index> row;
@@ -150,7 +153,7 @@ int main(int argc, char** argv) {
       const double cpu0 = cpu_seconds();
       const auto t0 = std::chrono::steady_clock::now();
       buffeting::BuffetingTimings tm;
-      buffeting::BuffetingResult r = buffeting::run_buffeting(bc, basis, w, {box}, &tm);
+      buffeting::BuffetingResult r = buffeting::run_buffeting(bc, basis, w, {box}, &tm, threads);
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       const double cpu = cpu_seconds() - cpu0;
       const double added = status_mb("VmHWM") - rss0;
@@ -172,6 +175,9 @@ int main(int argc, char** argv) {
                   added, out_mb, added / out_mb, static_cast<long long>(r.monitor.node_id.front()),
                   r.monitor.displacement.row(0).cwiseAbs().maxCoeff(),
                   r.monitor.displacement.row(1).cwiseAbs().maxCoeff());
+      std::printf("    envelope extremes: %s, %lld of %lld rows in double, %lld candidate samples evaluated in double\n",
+                  tm.extremes.screened ? "float32-screened" : "double", static_cast<long long>(tm.extremes.double_rows),
+                  static_cast<long long>(tm.extremes.rows), static_cast<long long>(tm.extremes.candidates));
       worst_wall = std::max(worst_wall, wall);
       if (env == wind_set) worst_cpu = std::max(worst_cpu, cpu);
       worst_ratio = std::max(worst_ratio, added / out_mb);

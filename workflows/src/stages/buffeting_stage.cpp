@@ -24,7 +24,7 @@ namespace {
 class BuffetingStage final : public Stage {
  public:
   std::string kind() const override { return "buffeting"; }
-  std::string code_version() const override { return "buffeting-1"; }
+  std::string code_version() const override { return "buffeting-2"; }
   std::string summary() const override {
     return "bridge response to the deck wind (mean, buffeting, self-excited; no vehicles), HDF5";
   }
@@ -93,7 +93,7 @@ class BuffetingStage final : public Stage {
       coeff = aero::deck_coefficients(model, x, ids, basis.node_sets);
     }
     buffeting::BuffetingTimings tm;
-    const buffeting::BuffetingResult r = buffeting::run_buffeting(c, basis, wind, coeff, &tm);
+    const buffeting::BuffetingResult r = buffeting::run_buffeting(c, basis, wind, coeff, &tm, ctx.threads);
     spdlog::info("buffeting: {} modes, {} deck nodes, {} wind points, {} steps of {} s: loads "
                  "{:.3f} s, integration {:.3f} s, post-processing {:.3f} s",
                  basis.num_modes_stored(), r.deck_node_id.size(), wind.x.size(), r.t.size(),

@@ -23,9 +23,11 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-double thread_cpu_s() {
+// CPU time of the whole process (the phases use several threads; in a pipeline running other
+// tasks at the same time it includes theirs).
+double cpu_s() {
   timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
@@ -66,7 +68,7 @@ std::vector<std::int64_t> node_set(const modal::ModalBasis& basis, const std::st
 BuffetingResult run_buffeting(const BuffetingConfig& c, const modal::ModalBasis& basis,
                               const wind::WindFile& wind,
                               const std::vector<aero::DeckCoefficients>& deck_coeff,
-                              BuffetingTimings* timings) {
+                              BuffetingTimings* timings, int threads) {
   const auto m = static_cast<Eigen::Index>(basis.num_modes_stored());
   if (m == 0) throw std::invalid_argument("the modal basis has no modes");
   BuffetingResult r;
@@ -89,7 +91,7 @@ BuffetingResult run_buffeting(const BuffetingConfig& c, const modal::ModalBasis&
   };
 
   const auto t0 = std::chrono::steady_clock::now();
-  const double c0 = thread_cpu_s();
+  const double c0 = cpu_s();
   DeckLine line;
   try {
     line = make_deck_line(basis, set_of(c.deck_set, "deck_set"), deck_coeff);
@@ -103,11 +105,11 @@ BuffetingResult run_buffeting(const BuffetingConfig& c, const modal::ModalBasis&
                                   c.forces.force_scale);
   r.deck_U_y = aero.U_y;
   r.Q_mean = modal_mean_force(aero, deck_shapes(basis, line), line);
-  ModalWindLoads loads = compute_modal_wind_loads(basis, line, wind, c.forces);
+  ModalWindLoads loads = compute_modal_wind_loads(basis, line, wind, c.forces, threads);
   r.C_ae = loads.C_ae;
   r.K_ae = loads.K_ae;
   r.q_static = static_response(basis.omega_rad_s, r.K_ae, r.Q_mean);
-  if (timings) timings->loads_s = seconds_since(t0), timings->loads_cpu_s = thread_cpu_s() - c0;
+  if (timings) timings->loads_s = seconds_since(t0), timings->loads_cpu_s = cpu_s() - c0;
 
   // Monitor nodes (default: the deck-line node nearest its middle) and envelope nodes.
   std::vector<std::int64_t> mon = c.monitor_nodes;
@@ -154,14 +156,14 @@ BuffetingResult run_buffeting(const BuffetingConfig& c, const modal::ModalBasis&
   r.statistics_from_s = static_cast<double>(first) * loads.dt_s;
 
   const auto t1 = std::chrono::steady_clock::now();
-  const double c1 = thread_cpu_s();
-  r.modal = integrate_newmark(basis.omega_rad_s, r.damping_ratio, std::move(loads));
-  if (timings) timings->integrate_s = seconds_since(t1), timings->integrate_cpu_s = thread_cpu_s() - c1;
+  const double c1 = cpu_s();
+  r.modal = integrate_newmark(basis.omega_rad_s, r.damping_ratio, std::move(loads), threads);
+  if (timings) timings->integrate_s = seconds_since(t1), timings->integrate_cpu_s = cpu_s() - c1;
   const auto t2 = std::chrono::steady_clock::now();
-  const double c2 = thread_cpu_s();
+  const double c2 = cpu_s();
   r.monitor = monitor_histories(S_mon, r.modal, mon);
-  r.envelope = deck_envelope(S_env, r.modal.q, first);
-  if (timings) timings->post_s = seconds_since(t2), timings->post_cpu_s = thread_cpu_s() - c2;
+  r.envelope = deck_envelope(S_env, r.modal.q, first, threads, timings ? &timings->extremes : nullptr);
+  if (timings) timings->post_s = seconds_since(t2), timings->post_cpu_s = cpu_s() - c2;
   return r;
 }
 

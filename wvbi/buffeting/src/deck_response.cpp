@@ -43,30 +43,27 @@ MonitorHistories monitor_histories(const Eigen::MatrixXd& shapes3, const ModalRe
 }
 
 Envelope deck_envelope(const Eigen::MatrixXd& shapes3, const Eigen::MatrixXd& q,
-                       Eigen::Index first) {
-  const Eigen::Index nt = q.cols(), n = shapes3.rows(), m = q.rows();
+                       Eigen::Index first, int threads, RowExtremesStats* stats) {
+  const Eigen::Index nt = q.cols(), m = q.rows();
   if (first < 0 || first >= nt)
     throw std::invalid_argument(fmt::format(
         "statistics window starts at sample {} but the record has {} samples", first, nt));
   const Eigen::Index count = nt - first;
   const Eigen::VectorXd qmean = q.middleCols(first, count).rowwise().mean();
   Envelope e;
-  e.max = Eigen::VectorXd::Constant(n, -std::numeric_limits<double>::infinity());
-  e.min = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::infinity());
-  // Blocks of samples: the centred modal covariance and the physical extremes, without any
-  // buffer of the record's size.
-  // Blocks of at most ~2 MB of physical histories (and ≥ 64 samples, for the product's speed).
-  const Eigen::Index kBlock = std::clamp<Eigen::Index>(262144 / std::max<Eigen::Index>(n, 1), 64, 2048);
-  Eigen::MatrixXd cov = Eigen::MatrixXd::Zero(m, m), centred(m, kBlock), block(n, kBlock);
+  // The centred modal covariance, block by block in time order (no buffer of the record's size).
+  // The block length is that of the earlier combined loop (its sums, hence the std, unchanged).
+  const Eigen::Index kBlock =
+      std::clamp<Eigen::Index>(262144 / std::max<Eigen::Index>(shapes3.rows(), 1), 64, 2048);
+  Eigen::MatrixXd cov = Eigen::MatrixXd::Zero(m, m), centred(m, kBlock);
   for (Eigen::Index k0 = first; k0 < nt; k0 += kBlock) {
     const Eigen::Index nb = std::min(kBlock, nt - k0);
     centred.leftCols(nb) = q.middleCols(k0, nb).colwise() - qmean;
     cov.noalias() += centred.leftCols(nb) * centred.leftCols(nb).transpose();
-    block.leftCols(nb).noalias() = shapes3 * q.middleCols(k0, nb);
-    e.max = e.max.cwiseMax(block.leftCols(nb).rowwise().maxCoeff());
-    e.min = e.min.cwiseMin(block.leftCols(nb).rowwise().minCoeff());
   }
   cov /= static_cast<double>(count);
+  // The physical extremes: the only part that needs the physical histories.
+  row_extremes(shapes3, q, first, threads, e.max, e.min, stats);
   e.mean = shapes3 * qmean;
   e.std = ((shapes3 * cov).cwiseProduct(shapes3)).rowwise().sum().cwiseMax(0.0).cwiseSqrt();
   e.rms = (e.mean.array().square() + e.std.array().square()).sqrt().matrix();

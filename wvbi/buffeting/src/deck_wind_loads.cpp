@@ -10,6 +10,7 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "meshio/parallel.hpp"
 #include "modal/modal_basis.hpp"
 #include "wvbi/wind/wind_h5.hpp"
 
@@ -180,7 +181,7 @@ Eigen::VectorXd modal_mean_force(const DeckAero& aero, const DeckShapes& shapes,
 
 ModalWindLoads compute_modal_wind_loads(const modal::ModalBasis& basis, const DeckLine& deck,
                                         const wind::WindFile& wind,
-                                        const DeckForceOptions& options) {
+                                        const DeckForceOptions& options, int threads) {
   const Eigen::Index np = wind.x.size(), nt = wind.t.size();
   if (nt < 2) throw std::invalid_argument("the wind field needs at least 2 time samples");
   if (wind.u_tot.rows() != np || wind.w_tot.rows() != np || wind.u_tot.cols() != nt ||
@@ -217,9 +218,15 @@ ModalWindLoads compute_modal_wind_loads(const modal::ModalBasis& basis, const De
     const Eigen::MatrixXd Gu = Pu * aero.W, Gw = Pw * aero.W;
     // u = u_tot − Ū_y (Eq. 13a), w = w_tot (Eq. 13c): Q = G_u u_tot + G_w w_tot + (Q̄ − G_u Ū_y).
     const Eigen::VectorXd offset = q_mean - Gu * (wind.U * wind.sin_beta);
-    out.Q.noalias() = Gu * wind.u_tot;
-    out.Q.noalias() += Gw * wind.w_tot;
-    out.Q.colwise() += offset;
+    constexpr Eigen::Index kBlock = 2048;  // samples per task (each column is independent)
+    const auto blocks = static_cast<std::size_t>((nt + kBlock - 1) / kBlock);
+    parallel_for(blocks, threads, [&](std::size_t b) {
+      const Eigen::Index c0 = static_cast<Eigen::Index>(b) * kBlock, nc = std::min(kBlock, nt - c0);
+      auto Qb = out.Q.middleCols(c0, nc);
+      Qb.noalias() = Gu * wind.u_tot.middleCols(c0, nc);
+      Qb.noalias() += Gw * wind.w_tot.middleCols(c0, nc);
+      Qb.colwise() += offset;
+    });
   } else {
     out.Q.colwise() = q_mean;
   }

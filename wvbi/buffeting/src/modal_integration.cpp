@@ -8,10 +8,12 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "meshio/parallel.hpp"
+
 namespace wvbi::buffeting {
 
 ModalResponse integrate_newmark(const Eigen::VectorXd& omega_rad_s, const Eigen::VectorXd& xi,
-                                ModalWindLoads&& loads) {
+                                ModalWindLoads&& loads, int threads) {
   const Eigen::Index m = omega_rad_s.size(), nt = loads.Q.cols();
   if (xi.size() != m || loads.Q.rows() != m || loads.C_ae.rows() != m || loads.C_ae.cols() != m ||
       loads.K_ae.rows() != m || loads.K_ae.cols() != m)
@@ -50,26 +52,34 @@ ModalResponse integrate_newmark(const Eigen::VectorXd& omega_rad_s, const Eigen:
   r.q.col(0).setZero();
   r.qd.col(0).setZero();
 
-  constexpr Eigen::Index kBlock = 512;  // steps whose force terms are formed by one product
-  Eigen::MatrixXd g(m, kBlock);
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(2 * m), vnew(m);  // x = [v; q]
-  for (Eigen::Index n0 = 0; n0 + 1 < nt; n0 += kBlock) {
-    const Eigen::Index nb = std::min(kBlock, nt - 1 - n0);
-    g.leftCols(nb).noalias() =
+  // The force terms g_k = Bf (Q_k + Q_k+1) of all steps first, by independent column blocks on
+  // the threads (each column is the same product whatever the split), kept in q̇'s column k+1
+  // until step k replaces it by q̇_k+1: no extra m × nt buffer.
+  constexpr Eigen::Index kBlock = 512;
+  const auto force_blocks = static_cast<std::size_t>((nt - 1 + kBlock - 1) / kBlock);
+  parallel_for(force_blocks, threads, [&](std::size_t b) {
+    const Eigen::Index n0 = static_cast<Eigen::Index>(b) * kBlock, nb = std::min(kBlock, nt - 1 - n0);
+    r.qd.middleCols(n0 + 1, nb).noalias() =
         Bf * (loads.Q.middleCols(n0, nb) + loads.Q.middleCols(n0 + 1, nb));
-    for (Eigen::Index k = 0; k < nb; ++k) {
-      vnew.noalias() = A * x;
-      vnew += g.col(k);
-      x.tail(m) += h * (x.head(m) + vnew);
-      x.head(m) = vnew;
-      r.qd.col(n0 + k + 1) = x.head(m);
-      r.q.col(n0 + k + 1) = x.tail(m);
-    }
+  });
+  // The recursion itself is sequential: one m × 2m product per step, no allocation.
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(2 * m), vnew(m);  // x = [v; q]
+  for (Eigen::Index k = 0; k + 1 < nt; ++k) {
+    vnew.noalias() = A * x;
+    vnew += r.qd.col(k + 1);
+    x.tail(m) += h * (x.head(m) + vnew);
+    x.head(m) = vnew;
+    r.qd.col(k + 1) = x.head(m);
+    r.q.col(k + 1) = x.tail(m);
   }
-  // q̈ = Q − Ct q̇ − Kt q, in Q's storage.
+  // q̈ = Q − Ct q̇ − Kt q, in Q's storage, by column blocks.
   r.qdd = std::move(loads.Q);
-  r.qdd.noalias() -= Ct * r.qd;
-  r.qdd.noalias() -= Kt * r.q;
+  const auto acc_blocks = static_cast<std::size_t>((nt + 4 * kBlock - 1) / (4 * kBlock));
+  parallel_for(acc_blocks, threads, [&](std::size_t b) {
+    const Eigen::Index c0 = static_cast<Eigen::Index>(b) * 4 * kBlock, nc = std::min(4 * kBlock, nt - c0);
+    r.qdd.middleCols(c0, nc).noalias() -= Ct * r.qd.middleCols(c0, nc);
+    r.qdd.middleCols(c0, nc).noalias() -= Kt * r.q.middleCols(c0, nc);
+  });
   return r;
 }
 

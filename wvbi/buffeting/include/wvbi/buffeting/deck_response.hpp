@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "wvbi/buffeting/modal_integration.hpp"
+#include "wvbi/buffeting/row_extremes.hpp"
 
 namespace wvbi::modal {
 struct ModalBasis;
@@ -31,8 +32,9 @@ struct Envelope {
   Eigen::VectorXd max, min, peak, mean, std, rms;  // peak = max |r|; rms² = mean² + std²
 };
 // Mean and standard deviation from the modal mean and covariance (exact, one m × m product);
-// max and min from the physical histories formed block by block (no (3n) × nt buffer).
+// max and min by row_extremes (exact; float32-screened, on up to `threads` threads, the same
+// bits for any thread count).
 Envelope deck_envelope(const Eigen::MatrixXd& shapes3, const Eigen::MatrixXd& q,
-                       Eigen::Index first);
+                       Eigen::Index first, int threads = 1, RowExtremesStats* stats = nullptr);
 
 }  // namespace wvbi::buffeting

@@ -86,11 +86,12 @@ DeckShapes deck_shapes(const modal::ModalBasis& basis, const DeckLine& deck);
 
 // Q (m × nt, one column per sample of the wind file), C_ae and K_ae (m × m). The force
 // projection over all steps is two matrix products (u_tot and w_tot, straight from the file's
-// buffers); the mean and −G_u Ū_y enter as one constant column. Throws std::invalid_argument if
-// the wind file has fewer than 2 samples or non-uniform time steps.
+// buffers), by fixed column blocks on up to `threads` threads (the same bits for any count);
+// the mean and −G_u Ū_y enter as one constant column. Throws std::invalid_argument if the wind
+// file has fewer than 2 samples or non-uniform time steps.
 ModalWindLoads compute_modal_wind_loads(const modal::ModalBasis& basis, const DeckLine& deck,
                                         const wind::WindFile& wind,
-                                        const DeckForceOptions& options);
+                                        const DeckForceOptions& options, int threads = 1);
 
 // The mean generalised force Σ_i L_i Φ_iᵀ f_mean,i (m), the same as Q at full wind with u=w=0.
 Eigen::VectorXd modal_mean_force(const DeckAero& aero, const DeckShapes& shapes,

@@ -27,10 +27,11 @@ struct ModalResponse {
 };
 
 // ξ has one value per mode (the caller expands a single value). The loads are consumed: Q's
-// storage becomes q̈ (no second m × nt buffer). Throws std::invalid_argument on size mismatch
-// or non-positive Δt.
+// storage becomes q̈ (no second m × nt buffer). The force terms and q̈ are formed on up to
+// `threads` threads by fixed column blocks (the same bits for any thread count); the step
+// recursion is sequential. Throws std::invalid_argument on size mismatch or non-positive Δt.
 ModalResponse integrate_newmark(const Eigen::VectorXd& omega_rad_s, const Eigen::VectorXd& xi,
-                                ModalWindLoads&& loads);
+                                ModalWindLoads&& loads, int threads = 1);
 
 // Static response (K + K_ae) q = Q (the mean deflection). Throws std::runtime_error if the
 // matrix is singular (e.g. a rigid-body mode with ω = 0 and no aeroelastic stiffness).
