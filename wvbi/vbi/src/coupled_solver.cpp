@@ -24,7 +24,10 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <limits>
 #include <stdexcept>
+
+#include "small_lu.hpp"
 
 namespace wvbi::vbi {
 
@@ -67,28 +70,37 @@ struct VehicleRun {
   bool on_deck = false;
 };
 
-// In-place LU with partial pivoting of the leading n x n block (no allocation), and its solve.
-void lu_factor(Eigen::Ref<Eigen::MatrixXd> a, int n, std::vector<int>& piv) {
-  for (int k = 0; k < n; ++k) {
-    int p = k;
-    double best = std::abs(a(k, k));
-    for (int i = k + 1; i < n; ++i)
-      if (std::abs(a(i, k)) > best) best = std::abs(a(i, k)), p = i;
-    piv[static_cast<std::size_t>(k)] = p;
-    if (p != k) a.row(k).head(n).swap(a.row(p).head(n));
-    if (best == 0) throw std::runtime_error("vbi: singular contact capacitance matrix");
-    const double inv = 1.0 / a(k, k);
-    for (int i = k + 1; i < n; ++i) a(i, k) *= inv;
-    const int r = n - k - 1;
-    if (r > 0)
-      a.block(k + 1, k + 1, r, r).noalias() -= a.col(k).segment(k + 1, r) * a.row(k).segment(k + 1, r);
+// Entries [i0, i1) of a stencil added to value (and slope).
+void accumulate_range(const Stencil& s, int i0, int i1, const Eigen::MatrixXd& table, Eigen::Ref<Eigen::VectorXd> value,
+                      Eigen::Ref<Eigen::VectorXd> slope) {
+  for (int i = i0; i < i1; ++i) {
+    const auto col = table.col(s.column[static_cast<std::size_t>(i)]);
+    value.noalias() += s.w[static_cast<std::size_t>(i)] * col;
+    slope.noalias() += s.dw[static_cast<std::size_t>(i)] * col;
   }
 }
-void lu_solve(const Eigen::Ref<const Eigen::MatrixXd>& a, int n, const std::vector<int>& piv,
-              Eigen::Ref<Eigen::VectorXd> b) {
-  for (int k = 0; k < n; ++k) std::swap(b[k], b[piv[static_cast<std::size_t>(k)]]);
-  for (int i = 1; i < n; ++i) b[i] -= a.row(i).head(i).dot(b.head(i));
-  for (int i = n - 1; i >= 0; --i) b[i] = (b[i] - a.row(i).segment(i + 1, n - i - 1).dot(b.segment(i + 1, n - i - 1))) / a(i, i);
+void accumulate_range(const Stencil& s, int i0, int i1, const Eigen::MatrixXd& table, Eigen::Ref<Eigen::VectorXd> value) {
+  for (int i = i0; i < i1; ++i)
+    value.noalias() += s.w[static_cast<std::size_t>(i)] * table.col(s.column[static_cast<std::size_t>(i)]);
+}
+void apply_range(const Stencil& s, int i0, int i1, const Eigen::MatrixXd& table, Eigen::VectorXd& value,
+                 Eigen::VectorXd& slope) {
+  value.setZero();
+  slope.setZero();
+  accumulate_range(s, i0, i1, table, value, slope);
+}
+void apply_range(const Stencil& s, int i0, int i1, const Eigen::MatrixXd& table, Eigen::VectorXd& value) {
+  value.setZero();
+  accumulate_range(s, i0, i1, table, value);
+}
+// The first n entries of two stencils are the same columns and weights.
+bool same_head(const Stencil& a, const Stencil& b, int n) {
+  if (b.count < n) return false;
+  for (int i = 0; i < n; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    if (a.column[k] != b.column[k] || a.w[k] != b.w[k] || a.dw[k] != b.dw[k]) return false;
+  }
+  return true;
 }
 
 void accumulate(const Stencil& s, const Eigen::MatrixXd& table, double scale, Eigen::Ref<Eigen::VectorXd> y) {
@@ -252,7 +264,9 @@ RunResult run_coupled(const Scenario& sc, const SolverOptions& opt) {
   res.dt_s = dt;
   res.steps = steps;
   res.t_s = Eigen::VectorXd::LinSpaced(steps, 0.0, (steps - 1) * dt);
-  res.q_b.setZero(steps, m);
+  // The histories are written one column per step (contiguous) and transposed into the result's
+  // steps x m layout at the end: a row of a column-major steps x m matrix is m cache lines apart.
+  Eigen::MatrixXd qb_steps(m, steps);
   const auto nmon = static_cast<Eigen::Index>(sc.monitor_nodes.size());
   Eigen::MatrixXd phi_mon(6 * nmon, m);
   for (Eigen::Index i = 0; i < nmon; ++i) {
@@ -261,7 +275,7 @@ RunResult run_coupled(const Scenario& sc, const SolverOptions& opt) {
       throw std::invalid_argument(fmt::format("vbi: monitor node index {} out of range", node));
     phi_mon.middleRows(6 * i, 6) = basis.shapes.middleCols(6 * node, 6).transpose();
   }
-  res.monitor.setZero(steps, 6 * nmon);
+  Eigen::MatrixXd monitor_steps(6 * nmon, steps);
   res.vehicles.resize(runs.size());
   for (std::size_t v = 0; v < runs.size(); ++v) {
     VehicleRun& r = runs[v];
@@ -285,7 +299,13 @@ RunResult run_coupled(const Scenario& sc, const SolverOptions& opt) {
   // Work space for the coupled contacts of one step (at most all contacts at once).
   const auto ncmax = static_cast<Eigen::Index>(std::max<std::size_t>(total_contacts, 1));
   Eigen::MatrixXd U(m, ncmax), Ut(m, ncmax), W(m, ncmax), P(ncmax, ncmax), Cap(ncmax, ncmax);
-  Eigen::VectorXd slope(m), s_rhs(ncmax), lam(ncmax), wy(ncmax);
+  Eigen::MatrixXd Sl(m, ncmax);  // d/dx of U's columns
+  Eigen::VectorXd s_rhs(ncmax), lam(ncmax), wy(ncmax);
+  // The wheels of an axle share x: the lateral columns of the second wheel are those of the
+  // first, and inside a 2-node element the first four entries of a vertical stencil (the Hermite
+  // UZ part) do not depend on y_rel, so their sums serve both wheels (head_* below).
+  Eigen::VectorXd head_u(m), head_s(m), head_ut(m);
+  Stencil head_stencil;
   std::vector<int> piv(static_cast<std::size_t>(ncmax));
   struct Owner {
     int vehicle, contact;
@@ -382,8 +402,8 @@ RunResult run_coupled(const Scenario& sc, const SolverOptions& opt) {
     record(r, r.s0, t, x_ref);
   };
 
-  res.q_b.row(0) = q.transpose();
-  if (nmon > 0) res.monitor.row(0).noalias() = (phi_mon * q).transpose();
+  qb_steps.col(0) = q;
+  if (nmon > 0) monitor_steps.col(0).noalias() = phi_mon * q;
   for (std::size_t v = 0; v < runs.size(); ++v)
     if (runs[v].s0 == 0 && runs[v].s1 >= 0) enter(static_cast<int>(v), runs[v], 0.0);
 
@@ -418,6 +438,8 @@ RunResult run_coupled(const Scenario& sc, const SolverOptions& opt) {
         r.Rv.noalias() += vm.C * r.vhat;
         r.z0.noalias() = r.Avinv * r.Rv;
       }
+      double head_x = std::numeric_limits<double>::quiet_NaN(), lateral_x = head_x;
+      int lateral_slot = -1;
       for (std::size_t c = 0; c < r.contacts.size(); ++c) {
         const Contact& ct = r.contacts[c];
         const auto ci = static_cast<Eigen::Index>(c);
@@ -429,10 +451,38 @@ RunResult run_coupled(const Scenario& sc, const SolverOptions& opt) {
         r.slot[c] = -1;
         if (!r.line->contains(xw)) continue;
         r.on_deck = true;
-        const Stencil s = ct.vertical ? r.line->vertical(xw, ct.y_rel) : r.line->lateral(xw, r.dir);
-        apply(s, ptab, U.col(nc), slope);
-        apply(s, atab, Ut.col(nc));
-        W.col(nc) = ct.khat * U.col(nc) + (ct.c * V) * slope;
+        if (ct.vertical) {
+          const Stencil s = r.line->vertical(xw, ct.y_rel);
+          const int head = s.count == 6 ? 4 : 0;
+          if (head > 0 && !(head_x == xw && same_head(s, head_stencil, head))) {
+            apply_range(s, 0, head, ptab, head_u, head_s);
+            apply_range(s, 0, head, atab, head_ut);
+            head_x = xw;
+            head_stencil = s;
+          }
+          if (head > 0) {
+            U.col(nc) = head_u;
+            Sl.col(nc) = head_s;
+            Ut.col(nc) = head_ut;
+          } else {
+            U.col(nc).setZero();
+            Sl.col(nc).setZero();
+            Ut.col(nc).setZero();
+          }
+          accumulate_range(s, head, s.count, ptab, U.col(nc), Sl.col(nc));
+          accumulate_range(s, head, s.count, atab, Ut.col(nc));
+        } else if (lateral_slot >= 0 && lateral_x == xw) {
+          U.col(nc) = U.col(lateral_slot);
+          Sl.col(nc) = Sl.col(lateral_slot);
+          Ut.col(nc) = Ut.col(lateral_slot);
+        } else {
+          const Stencil s = r.line->lateral(xw, r.dir);
+          apply(s, ptab, U.col(nc), Sl.col(nc));
+          apply(s, atab, Ut.col(nc));
+          lateral_x = xw;
+          lateral_slot = nc;
+        }
+        W.col(nc) = ct.khat * U.col(nc) + (ct.c * V) * Sl.col(nc);
         r.rho0[ci] -= ct.c * U.col(nc).dot(vhat_b);
         r.slot[c] = nc;
         owner[static_cast<std::size_t>(nc)] = {static_cast<int>(v), static_cast<int>(c)};
@@ -535,9 +585,11 @@ RunResult run_coupled(const Scenario& sc, const SolverOptions& opt) {
     qdd = a0 * qn - ahat_b;
     qd = a1 * qn - vhat_b;
     q = qn;
-    res.q_b.row(step) = q.transpose();
-    if (nmon > 0) res.monitor.row(step).noalias() = (phi_mon * q).transpose();
+    qb_steps.col(step) = q;
+    if (nmon > 0) monitor_steps.col(step).noalias() = phi_mon * q;
   }
+  res.q_b = qb_steps.transpose();
+  res.monitor = monitor_steps.transpose();
   res.loop_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   res.loop_cpu_s = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   return res;
