@@ -6,3 +6,4 @@ wvbi_add_test(test_buffeting_cli LABELS integration SOURCES test_buffeting_cli.c
 add_dependencies(test_buffeting_cli wvbi)
 wvbi_add_test(test_buffeting_io LABELS unit SOURCES test_buffeting_io.cpp LIBS wvbi_buffeting)
 wvbi_add_test(test_row_extremes LABELS unit SOURCES test_row_extremes.cpp LIBS wvbi_buffeting)
+wvbi_add_test(test_buffeting_threads LABELS unit SOURCES test_buffeting_threads.cpp LIBS wvbi_buffeting)

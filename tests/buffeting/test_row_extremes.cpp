@@ -118,7 +118,7 @@ BOOST_AUTO_TEST_CASE(flat_signals_and_huge_values_fall_back_to_double) {
   BOOST_TEST(max_rel(mx, bx) < 1e-15);
   BOOST_TEST(max_rel(mn, bn) < 1e-15);
   // Beyond float range: no screening at all.
-  const Eigen::MatrixXd big = 1e39 * modal_record(m, nt, 5);
+  const Eigen::MatrixXd big = 1e42 * modal_record(m, nt, 5);
   row_extremes(S, big, 0, 1, mx, mn, &st);
   brute_force(S, big, 0, bx, bn);
   BOOST_TEST(!st.screened);
