@@ -7,6 +7,7 @@
 //   bench_vbi [--smoke] [--repeat N]
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -88,7 +89,7 @@ int main(int argc, char** argv) {
   const buffeting::ModalWindLoads wind = deck_wind(m, (s.L + 2 * approach + 40) / (64.4 / 3.6) + 25, 0.05);
   fmt::print("bench_vbi: deck {:.0f} m, {} elements, {} modes, 13-DOF truck, dt = 0.01 s, deck wind on{}\n", s.L,
              s.elements, m, smoke ? " (smoke)" : "");
-  double worst1 = 0, worst10 = 0;
+  double worst1 = 0, worst10 = 0, worst1_cpu = 0, worst10_cpu = 0;
   for (const Case& c : cases) {
     if (smoke && c.vehicles > 1 && c.both_directions) continue;
     vbi::Scenario sc = vbi::test::one_lane(basis, 0.73);
@@ -102,14 +103,16 @@ int main(int argc, char** argv) {
     sc.vehicle_wind = steady_wind(22.35, 45, c.speed_kmh / 3.6);
     vbi::SolverOptions opt;
     opt.dt_s = 0.01;
-    double best_wall = 1e300, cpu = 0;
-    int steps = 0, rank = 0;
+    double best_wall = 1e300, cpu = 1e300;  // each the best of the repeats (a loaded machine)
+    int steps = 0, contacts = 0, rank = 0;
     long long facts = 0, sweeps = 0;
     for (int r = 0; r < (smoke ? 1 : repeat); ++r) {
       const vbi::RunResult res = vbi::run_coupled(sc, opt);
-      if (res.loop_wall_s < best_wall) best_wall = res.loop_wall_s, cpu = res.loop_cpu_s;
+      best_wall = std::min(best_wall, res.loop_wall_s);
+      cpu = std::min(cpu, res.loop_cpu_s);
       steps = res.steps;
-      rank = res.max_coupled_contacts;
+      contacts = res.max_coupled_contacts;
+      rank = res.max_coupled_columns;
       facts = res.capacitance_factorisations;
       sweeps = res.capacitance_iterations;
       const vbi::RiskHistory risk = vbi::risk_ratios(truck, res.vehicles[0]);
@@ -118,11 +121,13 @@ int main(int argc, char** argv) {
         return 1;
       }
     }
-    fmt::print("  {:<36} {:>6} steps, coupled contacts <= {:>3}, {} factorisations, {} sweeps: time loop {:8.1f} ms wall (best of {}), {:8.1f} ms CPU\n",
-               c.name, steps, rank, facts, sweeps, best_wall * 1e3, smoke ? 1 : repeat, cpu * 1e3);
+    fmt::print("  {:<36} {:>6} steps, coupled contacts <= {:>3} (capacitance rank <= {:>3}), {} factorisations, {} sweeps: time loop {:8.1f} ms wall, {:8.1f} ms CPU (best of {})\n",
+               c.name, steps, contacts, rank, facts, sweeps, best_wall * 1e3, cpu * 1e3, smoke ? 1 : repeat);
     (c.vehicles == 1 ? worst1 : worst10) = std::max(c.vehicles == 1 ? worst1 : worst10, best_wall);
+    (c.vehicles == 1 ? worst1_cpu : worst10_cpu) = std::max(c.vehicles == 1 ? worst1_cpu : worst10_cpu, cpu);
   }
-  fmt::print("worst single-truck crossing: {:.1f} ms (target 50 ms); worst ten-truck run: {:.1f} ms (target 300 ms)\n",
-             worst1 * 1e3, worst10 * 1e3);
+  fmt::print("worst single-truck crossing: {:.1f} ms wall, {:.1f} ms CPU (target 50 ms); worst ten-truck run: {:.1f} ms "
+             "wall, {:.1f} ms CPU (target 300 ms)\n",
+             worst1 * 1e3, worst1_cpu * 1e3, worst10 * 1e3, worst10_cpu * 1e3);
   return 0;
 }

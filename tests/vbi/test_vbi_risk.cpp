@@ -3,6 +3,7 @@
 // driving direction gives the mirrored run.
 #include <boost/test/unit_test.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include "vbi_test_models.hpp"
@@ -150,6 +151,54 @@ BOOST_AUTO_TEST_CASE(mirrored_wind_angle_and_direction_mirror_the_run) {
   BOOST_TEST(fy / fscale < 1e-9);
   BOOST_TEST(eta < 1e-9);
   BOOST_TEST(deck / dscale < 1e-9);
+}
+
+// The two lateral contacts of an axle share one column of the contact coupling (docs/vbi.md,
+// "Solution per step"): the same update, not an approximation. Against the run whose front-right
+// lateral damper is 1e-9 larger (so that no column is shared): two trucks in opposite directions,
+// entering and leaving at different times, with wind and a rough road.
+BOOST_AUTO_TEST_CASE(axle_columns_give_the_unshared_solution) {
+  const BeamSpec s = deck_spec();
+  const modal::ModalBasis basis = vbi::test::ss_beam_basis(s);
+  const vehicle::VehicleModel truck = vbi::test::truck13();
+  vehicle::VehicleModel split = truck;
+  const double delta = 1e-9;
+  vehicle::WheelContact& w = split.wheels[2];
+  split.C(w.dof_lateral, w.dof_lateral) += delta * w.c_lateral_ns_per_m;
+  w.c_lateral_ns_per_m *= 1 + delta;
+  const double app = 15;
+  vbi::RunResult runs[2];
+  for (int k = 0; k < 2; ++k) {
+    vbi::Scenario sc = vbi::test::one_lane(basis, 0.73);
+    sc.approach_length_m = app;
+    sc.damping_ratio = {0.01};
+    sc.lanes[0].road_minus_y = road(-app - 20, s.L + app + 20, 0.3);
+    sc.lanes[0].road_plus_y = road(-app - 20, s.L + app + 20, 1.7);
+    sc.vehicles.push_back({k == 0 ? truck : split, 0, 20, 0});
+    sc.vehicles.push_back({k == 0 ? truck : split, 0, -15, 1.5});
+    sc.vehicle_wind = steady_wind(25, 50, 20);
+    runs[k] = vbi::run_coupled(sc, vbi::SolverOptions{});
+  }
+  BOOST_TEST(runs[0].max_coupled_contacts == 16);
+  BOOST_TEST(runs[0].max_coupled_columns == 12);  // 2 x (4 vertical + 2 lateral pairs)
+  BOOST_TEST(runs[1].max_coupled_columns == 14);  // the split pair of each truck is not shared
+  BOOST_TEST(runs[0].capacitance_factorisations > 2);  // entries and exits refactor
+  double deck = 0, dscale = 0, force = 0, fscale = 0;
+  deck = (runs[0].q_b - runs[1].q_b).cwiseAbs().maxCoeff();
+  dscale = runs[0].q_b.cwiseAbs().maxCoeff();
+  for (int v = 0; v < 2; ++v) {
+    const vbi::VehicleHistory &a = runs[0].vehicles[static_cast<std::size_t>(v)], &b = runs[1].vehicles[static_cast<std::size_t>(v)];
+    BOOST_TEST_REQUIRE(a.steps == b.steps);
+    force = std::max({force, (a.Fz_n - b.Fz_n).cwiseAbs().maxCoeff(), (a.Fy_n - b.Fy_n).cwiseAbs().maxCoeff()});
+    fscale = std::max(fscale, a.Fz_n.cwiseAbs().maxCoeff());
+  }
+  BOOST_TEST_MESSAGE("shared axle columns against unshared (lateral damper + " << delta << "): deck modes "
+                     << deck / dscale << ", wheel forces " << force / fscale << " (relative); "
+                     << runs[0].capacitance_factorisations << " factorisations, " << runs[0].capacitance_iterations
+                     << " sweeps");
+  BOOST_TEST(dscale > 0);
+  BOOST_TEST(deck / dscale < 1e-8);
+  BOOST_TEST(force / fscale < 1e-8);
 }
 
 BOOST_AUTO_TEST_CASE(risk_ratios_follow_eq_28_on_given_forces) {

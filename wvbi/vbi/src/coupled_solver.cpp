@@ -12,7 +12,9 @@
 // ρ = Wᵀ q + ρ0 with W_c = k̂_c a_c + c_c V a_c', so that
 //   (A_b + U H Wᵀ) q = R_b + U (t0 − H ρ0),
 // solved with A_b⁻¹ precomputed (and premultiplied into the shape tables) and a capacitance
-// matrix I + H Wᵀ A_b⁻¹ U of the size of the coupled contacts on the deck.
+// matrix I + H̄ W̄ᵀ A_b⁻¹ Ū of the size of the distinct contact columns on the deck: the two
+// lateral contacts of an axle have the same a_c and W_c, so U = Ū Sᵀ, W = W̄ Sᵀ and
+// U H Wᵀ = Ū H̄ W̄ᵀ with H̄ = Sᵀ H S (6 columns per 13-DOF truck instead of 8 contacts).
 #include "wvbi/vbi/coupled_solver.hpp"
 
 #include "wvbi/buffeting/buffeting_config.hpp"  // modal_damping
@@ -25,9 +27,11 @@
 #include <cmath>
 #include <ctime>
 #include <limits>
+#include <numeric>
 #include <stdexcept>
 
 #include "small_lu.hpp"
+#include "stencil_sums.hpp"
 
 namespace wvbi::vbi {
 
@@ -65,48 +69,15 @@ struct VehicleRun {
   Eigen::VectorXd z, zd, zdd, zn, Rv, ahat, vhat, z0, fw;
   Eigen::VectorXd rho0, t0, rho, T, u;
   std::vector<int> slot;  // contact -> coupled column in this step (-1: off the deck)
+  std::vector<int> order;  // contacts by x along the vehicle, vertical first: an axle's wheels adjacent
+  // This step's coupled columns [col0, col0 + ncols) and H on them, H̄ = Sᵀ H S (S: contacts to
+  // columns; a lateral wheel pair with the same a_c and W_c shares one column).
+  int col0 = 0, ncols = 0;
+  Eigen::MatrixXd Hbar;
   VehicleWindSample wind;
   VehicleHistory* hist = nullptr;
   bool on_deck = false;
 };
-
-// Entries [i0, i1) of a stencil added to value (and slope).
-void accumulate_range(const Stencil& s, int i0, int i1, const Eigen::MatrixXd& table, Eigen::Ref<Eigen::VectorXd> value,
-                      Eigen::Ref<Eigen::VectorXd> slope) {
-  for (int i = i0; i < i1; ++i) {
-    const auto col = table.col(s.column[static_cast<std::size_t>(i)]);
-    value.noalias() += s.w[static_cast<std::size_t>(i)] * col;
-    slope.noalias() += s.dw[static_cast<std::size_t>(i)] * col;
-  }
-}
-void accumulate_range(const Stencil& s, int i0, int i1, const Eigen::MatrixXd& table, Eigen::Ref<Eigen::VectorXd> value) {
-  for (int i = i0; i < i1; ++i)
-    value.noalias() += s.w[static_cast<std::size_t>(i)] * table.col(s.column[static_cast<std::size_t>(i)]);
-}
-void apply_range(const Stencil& s, int i0, int i1, const Eigen::MatrixXd& table, Eigen::VectorXd& value,
-                 Eigen::VectorXd& slope) {
-  value.setZero();
-  slope.setZero();
-  accumulate_range(s, i0, i1, table, value, slope);
-}
-void apply_range(const Stencil& s, int i0, int i1, const Eigen::MatrixXd& table, Eigen::VectorXd& value) {
-  value.setZero();
-  accumulate_range(s, i0, i1, table, value);
-}
-// The first n entries of two stencils are the same columns and weights.
-bool same_head(const Stencil& a, const Stencil& b, int n) {
-  if (b.count < n) return false;
-  for (int i = 0; i < n; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    if (a.column[k] != b.column[k] || a.w[k] != b.w[k] || a.dw[k] != b.dw[k]) return false;
-  }
-  return true;
-}
-
-void accumulate(const Stencil& s, const Eigen::MatrixXd& table, double scale, Eigen::Ref<Eigen::VectorXd> y) {
-  for (int i = 0; i < s.count; ++i)
-    y.noalias() += (scale * s.w[static_cast<std::size_t>(i)]) * table.col(s.column[static_cast<std::size_t>(i)]);
-}
 
 void check_road(const RoadLine* road, double x0, double x1, const std::string& lane, int vehicle) {
   if (!road || road->empty()) return;
@@ -253,6 +224,13 @@ RunResult run_coupled(const Scenario& sc, const SolverOptions& opt) {
     for (Eigen::VectorXd* vec : {&r.z, &r.zd, &r.zdd, &r.zn, &r.Rv, &r.ahat, &r.vhat, &r.z0, &r.fw}) vec->setZero(n);
     for (Eigen::VectorXd* vec : {&r.rho0, &r.t0, &r.rho, &r.T, &r.u}) vec->setZero(nc);
     r.slot.assign(static_cast<std::size_t>(nc), -1);
+    r.order.resize(static_cast<std::size_t>(nc));
+    std::iota(r.order.begin(), r.order.end(), 0);
+    std::stable_sort(r.order.begin(), r.order.end(), [&](int a, int b) {
+      const Contact &ca = r.contacts[static_cast<std::size_t>(a)], &cb = r.contacts[static_cast<std::size_t>(b)];
+      return ca.x_local != cb.x_local ? ca.x_local < cb.x_local : ca.vertical && !cb.vertical;
+    });
+    r.Hbar.setZero(nc, nc);
   }
 
   const int steps = opt.end_time_s > 0 ? static_cast<int>(std::floor(opt.end_time_s / dt + 1e-9)) + 1 : last_step + 1;
@@ -264,9 +242,7 @@ RunResult run_coupled(const Scenario& sc, const SolverOptions& opt) {
   res.dt_s = dt;
   res.steps = steps;
   res.t_s = Eigen::VectorXd::LinSpaced(steps, 0.0, (steps - 1) * dt);
-  // The histories are written one column per step (contiguous) and transposed into the result's
-  // steps x m layout at the end: a row of a column-major steps x m matrix is m cache lines apart.
-  Eigen::MatrixXd qb_steps(m, steps);
+  res.q_b.setZero(steps, m);
   const auto nmon = static_cast<Eigen::Index>(sc.monitor_nodes.size());
   Eigen::MatrixXd phi_mon(6 * nmon, m);
   for (Eigen::Index i = 0; i < nmon; ++i) {
@@ -275,7 +251,7 @@ RunResult run_coupled(const Scenario& sc, const SolverOptions& opt) {
       throw std::invalid_argument(fmt::format("vbi: monitor node index {} out of range", node));
     phi_mon.middleRows(6 * i, 6) = basis.shapes.middleCols(6 * node, 6).transpose();
   }
-  Eigen::MatrixXd monitor_steps(6 * nmon, steps);
+  res.monitor.setZero(steps, 6 * nmon);
   res.vehicles.resize(runs.size());
   for (std::size_t v = 0; v < runs.size(); ++v) {
     VehicleRun& r = runs[v];
@@ -300,32 +276,27 @@ RunResult run_coupled(const Scenario& sc, const SolverOptions& opt) {
   const auto ncmax = static_cast<Eigen::Index>(std::max<std::size_t>(total_contacts, 1));
   Eigen::MatrixXd U(m, ncmax), Ut(m, ncmax), W(m, ncmax), P(ncmax, ncmax), Cap(ncmax, ncmax);
   Eigen::MatrixXd Sl(m, ncmax);  // d/dx of U's columns
-  Eigen::VectorXd s_rhs(ncmax), lam(ncmax), wy(ncmax);
+  Eigen::VectorXd s_rhs(ncmax), lam(ncmax), wy(ncmax), wq(ncmax), ucoef(ncmax);
   // The wheels of an axle share x: the lateral columns of the second wheel are those of the
   // first, and inside a 2-node element the first four entries of a vertical stencil (the Hermite
   // UZ part) do not depend on y_rel, so their sums serve both wheels (head_* below).
   Eigen::VectorXd head_u(m), head_s(m), head_ut(m);
   Stencil head_stencil;
   std::vector<int> piv(static_cast<std::size_t>(ncmax));
-  struct Owner {
-    int vehicle, contact;
+  struct Owner {  // the contacts of a column: one, or a lateral pair (partner >= 0)
+    int vehicle, contact, partner;
+    bool operator==(const Owner&) const = default;
   };
   std::vector<Owner> owner(static_cast<std::size_t>(ncmax)), cap_owner(static_cast<std::size_t>(ncmax));
   int cap_n = 0;               // size of the factored capacitance matrix (0: none)
   bool refresh_next = true;
   Eigen::VectorXd tmp_m(m), resid(ncmax);
-  // out = H_on in: H of each vehicle restricted to its contacts on the deck.
-  auto apply_H = [&](int nc, const Eigen::VectorXd& in, Eigen::VectorXd& out) {
-    for (int j = 0; j < nc; ++j) {
-      const Owner oj = owner[static_cast<std::size_t>(j)];
-      const VehicleRun& r = runs[static_cast<std::size_t>(oj.vehicle)];
-      double acc = 0;
-      for (std::size_t c = 0; c < r.contacts.size(); ++c) {
-        const int k = r.slot[c];
-        if (k >= 0) acc += r.H(oj.contact, static_cast<Eigen::Index>(c)) * in[k];
-      }
-      out[j] = acc;
-    }
+  // out = H̄ in: block-diagonal, one block per vehicle on the deck.
+  auto apply_H = [&](const Eigen::VectorXd& in, Eigen::VectorXd& out) {
+    for (const VehicleRun& r : runs)
+      if (r.ncols > 0)
+        out.segment(r.col0, r.ncols).noalias() =
+            r.Hbar.topLeftCorner(r.ncols, r.ncols).lazyProduct(in.segment(r.col0, r.ncols));
   };
 
   Eigen::VectorXd q = Eigen::VectorXd::Zero(m), qd = Eigen::VectorXd::Zero(m), qdd = Eigen::VectorXd::Zero(m);
@@ -402,8 +373,8 @@ RunResult run_coupled(const Scenario& sc, const SolverOptions& opt) {
     record(r, r.s0, t, x_ref);
   };
 
-  qb_steps.col(0) = q;
-  if (nmon > 0) monitor_steps.col(0).noalias() = phi_mon * q;
+  res.q_b.row(0) = q.transpose();
+  if (nmon > 0) res.monitor.row(0).noalias() = (phi_mon * q).transpose();
   for (std::size_t v = 0; v < runs.size(); ++v)
     if (runs[v].s0 == 0 && runs[v].s1 >= 0) enter(static_cast<int>(v), runs[v], 0.0);
 
@@ -419,9 +390,10 @@ RunResult run_coupled(const Scenario& sc, const SolverOptions& opt) {
     Rb.noalias() += Cb * vhat_b;
     y.noalias() = Abinv * Rb;
 
-    int nc = 0;  // coupled contacts on the deck in this step
+    int nc = 0, ncontacts = 0;  // coupled columns and contacts on the deck in this step
     for (std::size_t v = 0; v < runs.size(); ++v) {
       VehicleRun& r = runs[v];
+      r.ncols = 0;
       if (step <= r.s0 || step > r.s1) continue;
       const vehicle::VehicleModel& vm = r.pass->model;
       const double V = r.pass->speed_mps;
@@ -440,7 +412,10 @@ RunResult run_coupled(const Scenario& sc, const SolverOptions& opt) {
       }
       double head_x = std::numeric_limits<double>::quiet_NaN(), lateral_x = head_x;
       int lateral_slot = -1;
-      for (std::size_t c = 0; c < r.contacts.size(); ++c) {
+      std::size_t lateral_contact = 0;
+      r.col0 = nc;
+      for (const int contact : r.order) {
+        const auto c = static_cast<std::size_t>(contact);
         const Contact& ct = r.contacts[c];
         const auto ci = static_cast<Eigen::Index>(c);
         const double xw = x_ref + r.dir * ct.x_local;
@@ -451,6 +426,8 @@ RunResult run_coupled(const Scenario& sc, const SolverOptions& opt) {
         r.slot[c] = -1;
         if (!r.line->contains(xw)) continue;
         r.on_deck = true;
+        ++ncontacts;
+        int col = nc;
         if (ct.vertical) {
           const Stencil s = r.line->vertical(xw, ct.y_rel);
           const int head = s.count == 6 ? 4 : 0;
@@ -472,21 +449,40 @@ RunResult run_coupled(const Scenario& sc, const SolverOptions& opt) {
           accumulate_range(s, head, s.count, ptab, U.col(nc), Sl.col(nc));
           accumulate_range(s, head, s.count, atab, Ut.col(nc));
         } else if (lateral_slot >= 0 && lateral_x == xw) {
-          U.col(nc) = U.col(lateral_slot);
-          Sl.col(nc) = Sl.col(lateral_slot);
-          Ut.col(nc) = Ut.col(lateral_slot);
+          const Contact& first = r.contacts[lateral_contact];
+          if (first.khat == ct.khat && first.c == ct.c) {
+            col = lateral_slot;  // the same a_c and W_c: U H Wᵀ has one column for both
+          } else {
+            U.col(nc) = U.col(lateral_slot);
+            Sl.col(nc) = Sl.col(lateral_slot);
+            Ut.col(nc) = Ut.col(lateral_slot);
+          }
         } else {
           const Stencil s = r.line->lateral(xw, r.dir);
           apply(s, ptab, U.col(nc), Sl.col(nc));
           apply(s, atab, Ut.col(nc));
           lateral_x = xw;
           lateral_slot = nc;
+          lateral_contact = c;
         }
-        W.col(nc) = ct.khat * U.col(nc) + (ct.c * V) * Sl.col(nc);
-        r.rho0[ci] -= ct.c * U.col(nc).dot(vhat_b);
-        r.slot[c] = nc;
-        owner[static_cast<std::size_t>(nc)] = {static_cast<int>(v), static_cast<int>(c)};
-        ++nc;
+        if (col == nc) {
+          W.col(nc) = ct.khat * U.col(nc) + (ct.c * V) * Sl.col(nc);
+          owner[static_cast<std::size_t>(nc)] = {static_cast<int>(v), static_cast<int>(c), -1};
+          ++nc;
+        } else {
+          owner[static_cast<std::size_t>(col)].partner = static_cast<int>(c);
+        }
+        r.rho0[ci] -= ct.c * U.col(col).dot(vhat_b);
+        r.slot[c] = col;
+      }
+      r.ncols = nc - r.col0;
+      if (r.ncols > 0) {  // H̄(a, b) = Σ H(c, d) over the contacts c of column a, d of column b
+        auto Hb = r.Hbar.topLeftCorner(r.ncols, r.ncols);
+        Hb.setZero();
+        for (std::size_t c = 0; c < r.contacts.size(); ++c)
+          for (std::size_t d = 0; d < r.contacts.size(); ++d)
+            if (r.slot[c] >= 0 && r.slot[d] >= 0)
+              Hb(r.slot[c] - r.col0, r.slot[d] - r.col0) += r.H(static_cast<Eigen::Index>(c), static_cast<Eigen::Index>(d));
       }
       for (const MovingForce& f : r.forces) {
         const double xw = x_ref + r.dir * f.x_local;
@@ -497,20 +493,20 @@ RunResult run_coupled(const Scenario& sc, const SolverOptions& opt) {
       if (!r.contacts.empty()) {
         if (coupled) r.u.noalias() = r.t0 - r.H * r.rho0;
         else r.u = r.T;  // staggered: the previous step's tensions
+        ucoef.segment(r.col0, r.ncols).setZero();
         for (std::size_t c = 0; c < r.contacts.size(); ++c)
-          if (r.slot[c] >= 0) y.noalias() += r.u[static_cast<Eigen::Index>(c)] * Ut.col(r.slot[c]);
+          if (r.slot[c] >= 0) ucoef[r.slot[c]] += r.u[static_cast<Eigen::Index>(c)];
       }
     }
-    res.max_coupled_contacts = std::max(res.max_coupled_contacts, nc);
+    if (nc > 0) y.noalias() += Ut.leftCols(nc) * ucoef.head(nc);
+    res.max_coupled_contacts = std::max(res.max_coupled_contacts, ncontacts);
+    res.max_coupled_columns = std::max(res.max_coupled_columns, nc);
 
     if (coupled && nc > 0) {
-      // q = y − Ũ λ with (I + H Wᵀ Ũ) λ = H Wᵀ y, H block-diagonal per vehicle.
+      // q = y − Ũ λ with (I + H̄ W̄ᵀ Ũ) λ = H̄ W̄ᵀ y, H̄ block-diagonal per vehicle.
       wy.head(nc).noalias() = W.leftCols(nc).transpose() * y;
-      apply_H(nc, wy, s_rhs);
-      bool same_set = nc == cap_n;
-      for (int j = 0; same_set && j < nc; ++j)
-        same_set = owner[static_cast<std::size_t>(j)].vehicle == cap_owner[static_cast<std::size_t>(j)].vehicle &&
-                   owner[static_cast<std::size_t>(j)].contact == cap_owner[static_cast<std::size_t>(j)].contact;
+      apply_H(wy, s_rhs);
+      const bool same_set = nc == cap_n && std::equal(owner.begin(), owner.begin() + nc, cap_owner.begin());
       bool solved = false;
       if (same_set && !refresh_next) {
         // The capacitance matrix changes little from step to step (the contacts move by VΔt):
@@ -521,7 +517,7 @@ RunResult run_coupled(const Scenario& sc, const SolverOptions& opt) {
         for (int it = 0; it < kMaxRefinements; ++it) {
           tmp_m.noalias() = Ut.leftCols(nc) * lam.head(nc);
           wy.head(nc).noalias() = W.leftCols(nc).transpose() * tmp_m;
-          apply_H(nc, wy, resid);
+          apply_H(wy, resid);
           resid.head(nc) = s_rhs.head(nc) - lam.head(nc) - resid.head(nc);
           ++res.capacitance_iterations;
           if (resid.head(nc).norm() <= target) {
@@ -535,16 +531,11 @@ RunResult run_coupled(const Scenario& sc, const SolverOptions& opt) {
       }
       if (!solved) {  // factor the exact capacitance matrix of this step
         P.topLeftCorner(nc, nc).noalias() = W.leftCols(nc).transpose() * Ut.leftCols(nc);
-        for (int j = 0; j < nc; ++j) {
-          const Owner oj = owner[static_cast<std::size_t>(j)];
-          const VehicleRun& r = runs[static_cast<std::size_t>(oj.vehicle)];
-          Cap.row(j).head(nc).setZero();
-          Cap(j, j) = 1;
-          for (std::size_t c = 0; c < r.contacts.size(); ++c) {
-            const int k = r.slot[c];
-            if (k >= 0) Cap.row(j).head(nc) += r.H(oj.contact, static_cast<Eigen::Index>(c)) * P.row(k).head(nc);
-          }
-        }
+        for (const VehicleRun& r : runs)
+          if (r.ncols > 0)
+            Cap.block(r.col0, 0, r.ncols, nc).noalias() =
+                r.Hbar.topLeftCorner(r.ncols, r.ncols).lazyProduct(P.block(r.col0, 0, r.ncols, nc));
+        Cap.topLeftCorner(nc, nc).diagonal().array() += 1.0;
         lu_factor(Cap, nc, piv);
         ++res.capacitance_factorisations;
         cap_n = nc;
@@ -560,6 +551,7 @@ RunResult run_coupled(const Scenario& sc, const SolverOptions& opt) {
     }
 
     // Vehicles from the new bridge state; Newmark updates.
+    if (nc > 0) wq.head(nc).noalias() = W.leftCols(nc).transpose() * qn;
     for (std::size_t v = 0; v < runs.size(); ++v) {
       VehicleRun& r = runs[v];
       if (step < r.s0 || step > r.s1) continue;
@@ -571,7 +563,7 @@ RunResult run_coupled(const Scenario& sc, const SolverOptions& opt) {
       if (!r.contacts.empty()) {
         r.rho = r.rho0;
         for (std::size_t c = 0; c < r.contacts.size(); ++c)
-          if (r.slot[c] >= 0) r.rho[static_cast<Eigen::Index>(c)] += W.col(r.slot[c]).dot(qn);
+          if (r.slot[c] >= 0) r.rho[static_cast<Eigen::Index>(c)] += wq[r.slot[c]];
         r.T = r.t0;
         r.T.noalias() -= r.H * r.rho;
         r.zn = r.z0;
@@ -585,11 +577,9 @@ RunResult run_coupled(const Scenario& sc, const SolverOptions& opt) {
     qdd = a0 * qn - ahat_b;
     qd = a1 * qn - vhat_b;
     q = qn;
-    qb_steps.col(step) = q;
-    if (nmon > 0) monitor_steps.col(step).noalias() = phi_mon * q;
+    res.q_b.row(step) = q.transpose();
+    if (nmon > 0) res.monitor.row(step).noalias() = (phi_mon * q).transpose();
   }
-  res.q_b = qb_steps.transpose();
-  res.monitor = monitor_steps.transpose();
   res.loop_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   res.loop_cpu_s = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   return res;

@@ -28,7 +28,8 @@ struct RunResult {
   Eigen::MatrixXd q_b;         // steps x m: bridge modal coordinates
   Eigen::MatrixXd monitor;     // steps x (6 * monitors): UX..RZ at each monitor node
   std::vector<VehicleHistory> vehicles;
-  int max_coupled_contacts = 0;  // largest rank of the contact coupling in any step
+  int max_coupled_contacts = 0;  // most contacts coupled to the deck in any step
+  int max_coupled_columns = 0;   // largest rank of the contact coupling (capacitance size) in any step
   // Capacitance solves: exact factorisations and refinement sweeps (docs/vbi.md).
   long long capacitance_factorisations = 0, capacitance_iterations = 0;
   double loop_wall_s = 0, loop_cpu_s = 0;  // the time loop only
