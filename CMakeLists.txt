@@ -34,6 +34,7 @@ if(WVBI_NATIVE_ARCH)
   endif()
 endif()
 include(WvbiWarnings)
+include(WvbiFuzz)
 include(WvbiDependencies)
 include(WvbiVersion)
 

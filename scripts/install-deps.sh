@@ -2,7 +2,8 @@
 # Installs the Debian 12 packages wvbi needs to build, test and distribute.
 # Idempotent: when everything is present it only checks (well under a second) and prints nothing.
 #   scripts/install-deps.sh            build + test dependencies (calculix-ccx: the cross-check
-#                                      test tests/modal/test_ccx_crosscheck.cpp runs ccx)
+#                                      test tests/modal/test_ccx_crosscheck.cpp runs ccx; clang:
+#                                      the libFuzzer targets of tests/fuzz, scripts/fuzz-smoke.sh)
 #   scripts/install-deps.sh --cluster  also Slurm and munge (for the Slurm integration test)
 #   scripts/install-deps.sh --openfoam also OpenFOAM v1912, only to regenerate the aero test
 #                                      fixtures (tests/data/openfoam/make_fixtures.sh); no
@@ -14,6 +15,7 @@ packages=(
   libeigen3-dev libspectra-dev libsuitesparse-dev libfftw3-dev
   libyaml-cpp-dev libboost-test-dev libhdf5-dev libcli11-dev
   libfmt-dev libspdlog-dev libssl-dev
+  clang
   openmpi-bin libopenmpi-dev gnuplot-nox
   calculix-ccx python3 python3-h5py python3-numpy python3-matplotlib
 )

@@ -8,3 +8,7 @@ wvbi_add_test(test_write_faults LABELS integration TIMEOUT 900 SOURCES test_writ
 target_compile_definitions(test_write_faults PRIVATE
   WVBI_FAULT_SHIM="$<TARGET_FILE:wvbi_fault_shim>")
 add_dependencies(test_write_faults wvbi wvbi_fault_shim)
+# Kill campaign (issue 10): SIGKILL `wvbi run` at 20 seeded random moments, resume each time.
+wvbi_add_test(test_kill_campaign LABELS integration TIMEOUT 600 SOURCES test_kill_campaign.cpp
+  LIBS yaml-cpp)
+add_dependencies(test_kill_campaign wvbi)
