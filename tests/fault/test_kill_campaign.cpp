@@ -147,6 +147,7 @@ BOOST_AUTO_TEST_CASE(sigkill_at_twenty_random_moments_then_resume_gives_identica
     while (std::chrono::duration<double>(Clock::now() - start).count() < at_s) {
       (void)visible_entries(store, partial, partial_what);
       ++polls;
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));  // leave the CPU to the run
       if (waitpid(pid, &st, WNOHANG) == pid) {
         exited = true;
         break;
