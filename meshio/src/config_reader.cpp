@@ -1,5 +1,8 @@
 #include "meshio/config_reader.hpp"
 
+#include "meshio/input_limits.hpp"
+#include "meshio/yaml_guard.hpp"
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -55,19 +58,7 @@ SourceLocation location_of(const YAML::Node& n, const std::string& file) {
   return {where, static_cast<std::size_t>(m.line + 1), static_cast<std::size_t>(m.column + 1)};
 }
 
-YAML::Node load_yaml_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw SourceError({path, 0, 0}, "cannot open file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  try {
-    return YAML::Load(ss.str());
-  } catch (const YAML::Exception& e) {
-    throw SourceError({path, static_cast<std::size_t>(e.mark.line + 1),
-                       static_cast<std::size_t>(e.mark.column + 1)},
-                      e.msg);
-  }
-}
+YAML::Node load_yaml_file(const std::string& path) { return load_yaml_file_within(path, {}); }
 
 ConfigReader::ConfigReader(YAML::Node node, std::string file, Diagnostics& diag,
                            std::string context)
@@ -132,13 +123,14 @@ std::optional<double> ConfigReader::to_number(const std::string& key, const YAML
   try {
     v = n.as<double>();
   } catch (const YAML::Exception&) {
-    error(key, fmt::format("expected a number, got '{}'", n.Scalar()));
+    error(key, fmt::format("expected a number, got '{}'", limits::quote(n.Scalar())));
     return std::nullopt;
   }
   const bool below = r.min_exclusive ? v <= r.min : v < r.min;
   const bool above = r.max_exclusive ? v >= r.max : v > r.max;
   if (!std::isfinite(v) || below || above) {
-    error(key, fmt::format("value {} out of range: expected {}", n.Scalar(), describe(r)));
+    error(key, fmt::format("value {} out of range: expected {}", limits::quote(n.Scalar()),
+                           describe(r)));
     return std::nullopt;
   }
   return v;
@@ -166,8 +158,19 @@ long long ConfigReader::integer(const std::string& key, Range r) {
   const auto n = get(key, true);
   if (!n) return 0;
   const auto v = to_number(key, *n, r);
-  if (v && std::floor(*v) != *v) error(key, fmt::format("expected a whole number, got {}", *v));
-  return v ? static_cast<long long>(*v) : 0;
+  if (!v) return 0;
+  if (std::floor(*v) != *v) {
+    error(key, fmt::format("expected a whole number, got {}", *v));
+    return 0;
+  }
+  // Beyond 2^53 a double no longer holds every whole number, and past 2^63 the conversion
+  // to long long is undefined (it wrapped around).
+  if (std::fabs(*v) > limits::max_whole_number) {
+    error(key, fmt::format("whole number {} is beyond ±2^53 = ±{:.0f}", limits::quote(n->Scalar()),
+                           limits::max_whole_number));
+    return 0;
+  }
+  return static_cast<long long>(*v);
 }
 
 long long ConfigReader::integer(const std::string& key, long long fallback, Range r) {
@@ -184,7 +187,8 @@ bool ConfigReader::boolean(const std::string& key, bool fallback) {
   try {
     return n->as<bool>();
   } catch (const YAML::Exception&) {
-    error(key, fmt::format("expected true or false, got '{}'", n->IsScalar() ? n->Scalar() : "?"));
+    error(key, fmt::format("expected true or false, got '{}'",
+                           n->IsScalar() ? limits::quote(n->Scalar()) : "?"));
     return fallback;
   }
 }
@@ -219,7 +223,8 @@ std::string ConfigReader::choice(const std::string& key, const std::vector<std::
   for (const auto& c : choices)
     if (c == v) return v;
   const std::string near = closest_match(v, choices);
-  error(key, fmt::format("unknown value '{}': expected one of {}{}", v, join_quoted(choices),
+  error(key, fmt::format("unknown value '{}': expected one of {}{}", limits::quote(v),
+                         join_quoted(choices),
                          near.empty() ? "" : fmt::format(" (did you mean '{}'?)", near)));
   return "";
 }

@@ -1,6 +1,7 @@
 #include "inp_lexer.hpp"
 
 #include "meshio/huge_pages.hpp"
+#include "meshio/input_limits.hpp"
 #include <cerrno>
 #include <charconv>
 #include <cstring>
@@ -161,12 +162,12 @@ std::vector<std::string> LineStream::file_paths() const {
 
 void LineStream::push_file(const std::string& path, const SourceLocation& included_from,
                            const std::string& as_written) {
-  std::error_code ec;
-  const bool directory = std::filesystem::is_directory(path, ec);
+  // Regular files only, size-capped (a FIFO would block the open, /dev/zero never ends).
+  const std::string problem = input_file_problem(path, limits::deck_file_bytes, "model deck");
   std::ifstream in;
-  if (!directory) in.open(path, std::ios::binary);
-  if (directory || !in) {
-    const std::string why = directory ? "it is a directory" : std::strerror(errno);
+  if (problem.empty()) in.open(path, std::ios::binary);
+  if (!problem.empty() || !in) {
+    const std::string why = !problem.empty() ? problem : std::strerror(errno);
     if (included_from.file.empty())
       throw SourceError(SourceLocation{path, 0, 0}, "cannot open the model file: " + why);
     const bool relative = std::filesystem::path(as_written).is_relative();

@@ -15,6 +15,15 @@ std::string quote(const std::string& text) {
   return fmt::format("{}... ({} characters)", text.substr(0, quoted_chars), text.size());
 }
 
+bool is_plain_name(const std::string& s, const char* extra, bool identifier) {
+  if (s.empty() || s.size() > yaml_key_chars) return false;
+  const auto letter = [](char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z'); };
+  if (identifier && !letter(s[0]) && s[0] != '_') return false;
+  for (const char c : s)
+    if (!letter(c) && !(c >= '0' && c <= '9') && !std::strchr(extra, c)) return false;
+  return true;
+}
+
 }  // namespace wvbi::limits
 
 namespace wvbi::meshio {
@@ -44,6 +53,18 @@ struct Fd {
 };
 
 }  // namespace
+
+std::string input_file_problem(const std::string& path, std::size_t max_bytes, const char* what) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0)
+    return fmt::format("cannot open the {}: {}", what, std::strerror(errno));
+  if (!S_ISREG(st.st_mode))
+    return fmt::format("the {} is {}: wvbi reads regular files only", what, kind_of(st.st_mode));
+  if (static_cast<std::size_t>(st.st_size) > max_bytes)
+    return fmt::format("the {} is {}, more than the {} a {} may have", what,
+                       size_text(static_cast<std::size_t>(st.st_size)), size_text(max_bytes), what);
+  return "";
+}
 
 std::string read_input_file(const std::string& path, std::size_t max_bytes, const char* what) {
   const SourceLocation at{path, 0, 0};

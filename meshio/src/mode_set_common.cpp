@@ -1,5 +1,7 @@
 #include "mode_set_common.hpp"
 
+#include "meshio/input_limits.hpp"
+
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
@@ -10,13 +12,7 @@
 namespace wvbi::meshio::modes {
 
 std::string load_text(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw SourceError(SourceLocation{path, 0, 0}, "cannot open: it is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw SourceError(SourceLocation{path, 0, 0}, std::string("cannot open: ") + std::strerror(errno));
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  return read_input_file(path, limits::data_file_bytes, "mode file");
 }
 
 ModeSet assemble(std::vector<RawMode>& modes, std::array<bool, 6> has_dof,

@@ -15,3 +15,6 @@ wvbi_add_test(test_meshio_gnuplot LABELS integration SOURCES test_gnuplot.cpp LI
 # The shared infrastructure of the I/O base: HDF5 helpers and the typed YAML config reader.
 wvbi_add_test(test_meshio_h5io LABELS unit SOURCES test_h5io.cpp LIBS meshio)
 wvbi_add_test(test_meshio_config LABELS unit SOURCES test_config_reader.cpp LIBS meshio)
+# Hostile YAML and input-file limits (issue 10): alias bombs, depth, lengths, duplicates, NUL,
+# tabs, FIFOs and devices, size caps, whole numbers beyond 2^53.
+wvbi_add_test(test_meshio_yaml_limits LABELS unit SOURCES test_yaml_limits.cpp LIBS meshio)

@@ -31,6 +31,15 @@ inline constexpr std::size_t quoted_chars = 60;
 // `text` cut to quoted_chars with "... (N characters)" when longer: for error messages.
 std::string quote(const std::string& text);
 
+// Whole numbers in configurations are limited to ±2^53: exactly representable as doubles (YAML
+// numbers are read as doubles), so no conversion to a 64-bit integer can overflow or round.
+inline constexpr double max_whole_number = 9007199254740992.0;
+
+// A plain name: 1 to yaml_key_chars characters, each an ASCII letter, a digit or one of `extra`;
+// if `identifier`, the first is a letter or '_'. A loop, not std::regex (libstdc++'s regex
+// recurses once per character: a 40,000-character name overflowed the stack).
+bool is_plain_name(const std::string& s, const char* extra, bool identifier);
+
 }  // namespace wvbi::limits
 
 namespace wvbi::meshio {
@@ -41,5 +50,9 @@ namespace wvbi::meshio {
 // /proc files, is still bounded). `what` names the file in errors ("configuration file",
 // "model deck"). Throws SourceError at {path, 0, 0} naming the reason (strerror).
 std::string read_input_file(const std::string& path, std::size_t max_bytes, const char* what);
+
+// For readers that stream a file themselves: why `path` may not be read (not a regular file,
+// larger than max_bytes, missing), or "" when it may. stat(2) only: never blocks on a FIFO.
+std::string input_file_problem(const std::string& path, std::size_t max_bytes, const char* what);
 
 }  // namespace wvbi::meshio

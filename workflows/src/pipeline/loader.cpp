@@ -3,9 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <regex>
 
 #include "loader_detail.hpp"
+#include "meshio/input_limits.hpp"
 #include "substitute.hpp"
 #include "meshio/config_reader.hpp"
 
@@ -108,8 +108,10 @@ Pipeline load_pipeline(const fs::path& file_arg, const StageRegistry& stages, Di
   // Top level of the main file.
   ConfigReader top(main.root, file, diag);
   p.name = top.string("pipeline");
-  if (top.has("pipeline") && !std::regex_match(p.name, std::regex(R"([A-Za-z0-9_.-]+)")))
-    top.error("pipeline", "the name may use letters, digits, '_', '-' and '.'");
+  if (top.has("pipeline") && !limits::is_plain_name(p.name, "_.-", false))
+    top.error("pipeline", fmt::format("the name may use letters, digits, '_', '-' and '.' (at "
+                                      "most {} characters)",
+                                      limits::yaml_key_chars));
   p.seed = static_cast<std::uint64_t>(top.integer("seed", {0, 9007199254740992.0}));
   const std::string store = top.string("store", ".wvbi");
   p.store_dir = fs::path(store).is_relative() ? p.file.parent_path() / store : fs::path(store);
@@ -192,7 +194,6 @@ Pipeline load_pipeline(const fs::path& file_arg, const StageRegistry& stages, Di
     diag.error(location_of(top.has("steps") ? main.root["steps"] : main.root, file),
                "the pipeline has no steps: add 'steps:' with at least one {kind: KIND, ...}");
 
-  static const std::regex step_re(R"([A-Za-z_][A-Za-z0-9_-]*)");
   std::vector<Step> steps;
   detail::ForeignKeys foreign;
   for (const auto& r : raw) {
@@ -202,10 +203,10 @@ Pipeline load_pipeline(const fs::path& file_arg, const StageRegistry& stages, Di
     st.file = sfile;
     st.base_dir = r.source->dir;
     st.where = location_of(r.key, sfile);
-    if (!std::regex_match(st.name, step_re)) {
+    if (!limits::is_plain_name(st.name, "_-", true)) {
       diag.error(st.where, fmt::format("step name '{}': use letters, digits, '_' and '-', "
-                                       "starting with a letter",
-                                       st.name));
+                                       "starting with a letter (at most {} characters)",
+                                       limits::quote(st.name), limits::yaml_key_chars));
       continue;
     }
     auto dup = std::find_if(steps.begin(), steps.end(), [&](const Step& s) { return s.name == st.name; });

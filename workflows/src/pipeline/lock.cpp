@@ -8,6 +8,7 @@
 #include "meshio/atomic_file.hpp"
 #include "meshio/diagnostics.hpp"
 #include "meshio/config_reader.hpp"
+#include "meshio/yaml_guard.hpp"
 
 namespace wvbi::workflows::pipeline {
 
@@ -39,7 +40,7 @@ void LockFile::load() const {
   loaded_ = true;
   std::error_code ec;
   if (file_.empty() || !fs::exists(file_, ec)) return;
-  const YAML::Node root = config::load_yaml_file(file_.string());
+  const YAML::Node root = config::load_yaml_file_within(file_.string(), config::YamlBounds::generated());
   if (!root.IsMap() || !root["tasks"] || !root["tasks"].IsMap())
     throw SourceError({file_.string(), 1, 1},
                       "not a wvbi lock file (expected 'pipeline:' and 'tasks:'); delete it to "

@@ -3,11 +3,12 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <regex>
+#include <cstdlib>
 #include <set>
 
 #include "workflows/pipeline/canonical.hpp"
 #include "meshio/config_reader.hpp"
+#include "meshio/input_limits.hpp"
 
 namespace wvbi::workflows::pipeline {
 
@@ -28,8 +29,11 @@ std::vector<std::string> Matrix::names() const {
 static bool is_integer_text(const YAML::Node& n) {
   if (!n.IsScalar()) return false;
   const std::string& s = n.Scalar();
-  static const std::regex integer(R"([+-]?[0-9]+)");
-  return std::regex_match(s, integer);
+  std::size_t i = (!s.empty() && (s[0] == '+' || s[0] == '-')) ? 1 : 0;
+  if (i == s.size()) return false;
+  for (; i < s.size(); ++i)
+    if (s[i] < '0' || s[i] > '9') return false;
+  return true;
 }
 
 std::vector<YAML::Node> expand_range(const YAML::Node& range, const std::string& file,
@@ -48,8 +52,17 @@ std::vector<YAML::Node> expand_range(const YAML::Node& range, const std::string&
       diag.error(location_of(range[i], file), "'range' entries must be numbers");
       return out;
     }
-    v[i] = std::stod(num);
+    v[i] = std::strtod(num.c_str(), nullptr);  // finite: normalised_number checked it
     integral = integral && is_integer_text(range[i]);
+    // Integer ranges are computed in doubles: beyond 2^53 they would round, and near 2^63 the
+    // conversion back to a 64-bit integer would wrap around.
+    if (std::fabs(v[i]) > limits::max_whole_number) {
+      diag.error(location_of(range[i], file),
+                 fmt::format("'range' entry {} is beyond ±2^53 = ±{:.0f}, the largest whole "
+                             "numbers a range can step through exactly",
+                             limits::quote(range[i].Scalar()), limits::max_whole_number));
+      return out;
+    }
   }
   const double start = v[0], stop = v[1], step = v[2];
   if (step == 0 || (stop - start) * step < 0) {
@@ -99,7 +112,6 @@ void read_matrix_block(const YAML::Node& block, const std::string& file, Matrix&
                "{range: [0, 9]}}");
     return;
   }
-  static const std::regex name_re(R"([A-Za-z_][A-Za-z0-9_]*)");
   for (const auto& kv : block) {
     const std::string name = kv.first.Scalar();
     const SourceLocation where = location_of(kv.first, file);
@@ -107,10 +119,10 @@ void read_matrix_block(const YAML::Node& block, const std::string& file, Matrix&
       zip_blocks.emplace_back(kv.second, file);
       continue;
     }
-    if (!std::regex_match(name, name_re)) {
+    if (!limits::is_plain_name(name, "_", true)) {
       diag.error(where, fmt::format("matrix variable '{}': names are letters, digits and '_', "
-                                    "not starting with a digit",
-                                    name));
+                                    "not starting with a digit (at most {} characters)",
+                                    limits::quote(name), limits::yaml_key_chars));
       continue;
     }
     if (const MatrixVariable* old = m.find(name)) {

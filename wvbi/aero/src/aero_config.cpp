@@ -5,12 +5,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <regex>
 #include <set>
 
 #include "wvbi/aero/openfoam_coeffs.hpp"
 #include "wvbi/aero/table_sources.hpp"
 #include "meshio/config_reader.hpp"
+#include "meshio/input_limits.hpp"
 
 namespace wvbi::aero {
 
@@ -177,13 +177,12 @@ AeroConfig parse_aero_config(const YAML::Node& node, const std::string& file,
   if (!list.IsDefined() || !list.IsSequence() || list.size() == 0) {
     top.error("sections", "expected a non-empty list of cross-sections {name, B_m, D_m, ...}");
   } else {
-    static const std::regex valid_name("[A-Za-z0-9_.-]+");
     for (const auto& item : list) {
       ConfigReader r(item, file, diag, "section");
       const std::size_t errors_before = diag.error_count();
       Section s;
       s.name = r.string("name");
-      if (!s.name.empty() && !std::regex_match(s.name, valid_name))
+      if (!s.name.empty() && !limits::is_plain_name(s.name, "_.-", false))
         r.error("name", "section names use letters, digits, '_', '-', '.' only");
       else if (!s.name.empty() && !names.insert(s.name).second)
         r.error("name", fmt::format("section '{}' is defined twice", s.name));

@@ -1,6 +1,8 @@
 // OpenFOAM forceCoeffs histories -> deck coefficient table (openfoam_coeffs.hpp).
 #include "wvbi/aero/openfoam_coeffs.hpp"
 
+#include "meshio/input_limits.hpp"
+
 #include <fmt/format.h>
 
 #include <Eigen/Dense>
@@ -52,11 +54,15 @@ std::optional<Eigen::Vector3d> vector3(const std::string& s) {
 ForceCoeffHistory read_one(const fs::path& path, Diagnostics& diag) {
   ForceCoeffHistory h;
   h.files.push_back(path);
-  std::ifstream in(path);
-  if (!in) {
-    diag.error({path.string(), 0, 0}, "cannot open OpenFOAM coefficient file");
+  std::string text;
+  try {  // regular files only, size-capped
+    text = meshio::read_input_file(path.string(), limits::data_file_bytes,
+                                   "OpenFOAM coefficient file");
+  } catch (const SourceError& e) {
+    for (const auto& d : e.diagnostics()) diag.error(d.where, d.message);
     return h;
   }
+  std::istringstream in(text);
   std::string line;
   std::size_t lineno = 0;
   while (std::getline(in, line)) {

@@ -10,8 +10,10 @@
 #include <cstdlib>
 #include <fstream>
 #include <optional>
+#include <sstream>
 
 #include "meshio/config_reader.hpp"
+#include "meshio/input_limits.hpp"
 
 namespace wvbi::aero {
 
@@ -80,11 +82,15 @@ CoefficientTable read_table_csv(const std::filesystem::path& path, bool body,
                                 const SourceLocation& where, Diagnostics& diag) {
   CoefficientTable t;
   t.source = "csv:" + path.string();
-  std::ifstream in(path);
-  if (!in) {
-    diag.error(where, fmt::format("cannot open coefficient table '{}'", path.string()));
+  std::string text;
+  try {  // regular files only, size-capped
+    text = meshio::read_input_file(path.string(), limits::data_file_bytes, "coefficient table");
+  } catch (const SourceError& e) {
+    for (const auto& d : e.diagnostics())
+      diag.error(where, fmt::format("coefficient table '{}': {}", path.string(), d.message));
     return t;
   }
+  std::istringstream in(text);
   const std::string file = path.string();
   const std::size_t errors_before = diag.error_count();
   const auto names = column_names(body);

@@ -18,6 +18,16 @@ using config::ConfigReader;
 
 namespace {
 
+// Bounds that keep every derived quantity finite (issue 10), far beyond any real site: a
+// structure within ±1000 km of its origin, up to 10 km high; turbulence intensities and their
+// ratios at most 5 (real ones are below 1; 1e300 gave an all-NaN field).
+constexpr double kMaxAbsX_m = 1e6;
+constexpr double kMaxZ_m = 1e4;
+constexpr double kMaxIntensity = 5.0;
+// The FFT length: 2^31 samples are 8 months at dt = 0.01 s; the memory estimate of
+// generate_gp_field refuses most fields long before this.
+constexpr double kMaxSamples = 2147483648.0;
+
 PerComponent three(ConfigReader& r, const std::string& key, const PerComponent& fallback,
                    config::Range range) {
   if (!r.has(key)) {
@@ -64,9 +74,15 @@ void parse_points(ConfigReader& top, const std::filesystem::path& base_dir, Poin
       }
       try {
         const double x = item[0].as<double>(), z = item[1].as<double>();
-        if (!std::isfinite(x) || !std::isfinite(z) || z <= 0) {
-          top.diagnostics().error(config::location_of(item, top.file()),
-                                  "points: x must be finite and the height z > 0 (above ground)");
+        // Bounded so that every distance and lag derived from them stays finite (x = 1.7e308
+        // overflowed x_i - x_j to infinity and crashed the coherence envelope).
+        if (!std::isfinite(x) || !std::isfinite(z) || z <= 0 || std::abs(x) > kMaxAbsX_m ||
+            z > kMaxZ_m) {
+          top.diagnostics().error(
+              config::location_of(item, top.file()),
+              fmt::format("points: x must be within ±{:g} m and the height z in (0, {:g}] m "
+                          "(above ground)",
+                          kMaxAbsX_m, kMaxZ_m));
           continue;
         }
         p.x.push_back(x);
@@ -82,7 +98,7 @@ void parse_points(ConfigReader& top, const std::filesystem::path& base_dir, Poin
   ConfigReader r(n, top.file(), top.diagnostics(), "points");
   p.from = r.string("from");
   p.set = r.string("set");
-  p.ground_z_m = r.number("ground_z_m", 0.0);
+  p.ground_z_m = r.number("ground_z_m", 0.0, {-kMaxZ_m, kMaxZ_m});
   r.finish();
   if (p.from.empty()) return;
   const std::filesystem::path candidate = base_dir / p.from;
@@ -191,9 +207,9 @@ WindConfig parse_wind_config(const YAML::Node& node, const std::string& file,
       t.z0_m = c.profile.z0_m;
     }
     if (t.intensity == IntensityModel::log_law) {
-      t.ratios = three(r, "ratios", t.ratios, config::positive());
+      t.ratios = three(r, "ratios", t.ratios, {0.0, kMaxIntensity, true, false});
     } else {
-      t.explicit_values = three(r, "values", {0, 0, 0}, config::positive());
+      t.explicit_values = three(r, "values", {0, 0, 0}, {0.0, kMaxIntensity, true, false});
       if (!r.has("values"))
         r.error("values", "missing: intensity: explicit needs values: [I_u, I_v, I_w]");
     }
@@ -249,8 +265,14 @@ WindConfig parse_wind_config(const YAML::Node& node, const std::string& file,
   c.duration_s = duration ? *duration : (df ? 1.0 / *df : 600.0);
   if (std::isfinite(c.dt_s) && c.dt_s > 0) {
     const double n = c.duration_s / c.dt_s;
-    c.samples = static_cast<std::int64_t>(std::llround(n));
-    if (std::abs(n - static_cast<double>(c.samples)) > tol::kWholeSamplesRel * n || c.samples < 4)
+    if (!(n <= kMaxSamples)) {
+      top.error(duration ? "duration_s" : "df_hz",
+                fmt::format("the record of {:g} s at dt_s = {:g} s has {:.3g} time steps, more "
+                            "than the {:.0f} an FFT record may have",
+                            c.duration_s, c.dt_s, n, kMaxSamples));
+      c.samples = 0;
+    } else if (c.samples = static_cast<std::int64_t>(std::llround(n));
+               std::abs(n - static_cast<double>(c.samples)) > tol::kWholeSamplesRel * n || c.samples < 4)
       top.error(duration ? "duration_s" : "df_hz",
                 fmt::format("the record length {:g} s must be a whole number (>= 4) of time steps "
                             "dt_s = {:g} s",

@@ -4,9 +4,12 @@
 // phasors of Shinozuka and Jan (1972, ref. [17]), extended to skew winds by the generation plane
 // of paper Sect. 3; coherence Eq. (8) after Solari and Piccardo (2001, ref. [31]).
 #include "wvbi/wind/wind_generator.hpp"
+
+#include "meshio/memory_budget.hpp"
 #include "meshio/tolerances.hpp"
 
 #include <fftw3.h>
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <atomic>
@@ -81,6 +84,15 @@ WindField generate_gp_field(const WindConfig& c, const WindPoints& points, std::
   field.stride = ((2 * nbins + 7) / 8) * 8;
   const double T = static_cast<double>(N) * c.dt_s;  // = 1/Δf
   const double df = 1.0 / T;
+  // Up-front memory estimate (issue 10): the three spectrum/series buffers, as much again for
+  // the in-memory HDF5 image the writer builds (h5::OutputFile), and the coherence distances
+  // (n²/2 per component at most).
+  const double nd = static_cast<double>(n);
+  meshio::require_memory(
+      2.0 * kComponents * nd * static_cast<double>(field.stride) * sizeof(double) +
+          kComponents * 0.5 * nd * nd * (sizeof(double) + sizeof(std::size_t)),
+      fmt::format("this wind field ({} points x {} time steps x 3 components)", n, N),
+      "shorten duration_s, coarsen dt_s or use fewer points");
   for (auto& b : field.data) b = AlignedBuffer(n * field.stride);
 
   const double umax = *std::max_element(site.U.begin(), site.U.end());
@@ -274,6 +286,18 @@ WindField generate_gp_field(const WindConfig& c, const WindPoints& points, std::
   }
   field.report.seconds_spectral = std::chrono::duration<double>(t1 - t0).count();
   field.report.seconds_fft = std::chrono::duration<double>(t2 - t1).count();
+  // Never published as a success (issue 10): a non-finite sample means the inputs overflowed
+  // somewhere the validation bounds did not foresee.
+  for (int comp = 0; comp < kComponents; ++comp)
+    for (std::size_t j = 0; j < n; ++j) {
+      const double* x = field.series(comp, j);
+      for (std::int64_t k = 0; k < field.length(); ++k)
+        if (!std::isfinite(x[k]))
+          throw std::runtime_error(fmt::format(
+              "wind: the generated field is not finite (component {}, point {}, sample {}): "
+              "the inputs overflow a derived quantity; nothing is written",
+              "uvw"[comp], j + 1, k));
+    }
   return field;
 }
 
