@@ -40,8 +40,10 @@ const char* kind_of(mode_t mode) {
 }
 
 std::string size_text(std::size_t bytes) {
-  if (bytes >= (1u << 30)) return fmt::format("{:.3g} GiB", bytes / double(1u << 30));
-  if (bytes >= (1u << 20)) return fmt::format("{:.3g} MiB", bytes / double(1u << 20));
+  if (bytes >= (1u << 30))
+    return fmt::format("{:.3g} GiB ({} bytes)", bytes / double(1u << 30), bytes);
+  if (bytes >= (1u << 20))
+    return fmt::format("{:.3g} MiB ({} bytes)", bytes / double(1u << 20), bytes);
   return fmt::format("{} bytes", bytes);
 }
 

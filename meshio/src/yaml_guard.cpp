@@ -103,6 +103,8 @@ void scan_text(const std::string& text, const std::string& file) {
       }
       if (c == '[' || c == '{') {
         ++flow;
+        token_start = k + 1;
+        while (token_start < eol && text[token_start] == ' ') ++token_start;
         if (indents.size() + depth_here + flow > limits::yaml_depth)
           throw SourceError(at(file, line, k - pos + 1),
                             fmt::format("nesting deeper than {} levels of mappings and "
