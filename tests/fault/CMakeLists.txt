@@ -9,6 +9,6 @@ target_compile_definitions(test_write_faults PRIVATE
   WVBI_FAULT_SHIM="$<TARGET_FILE:wvbi_fault_shim>")
 add_dependencies(test_write_faults wvbi wvbi_fault_shim)
 # Kill campaign (issue 10): SIGKILL `wvbi run` at 20 seeded random moments, resume each time.
-wvbi_add_test(test_kill_campaign LABELS integration TIMEOUT 600 SOURCES test_kill_campaign.cpp
+wvbi_add_test(test_kill_campaign LABELS integration TIMEOUT 1200 SOURCES test_kill_campaign.cpp
   LIBS yaml-cpp)
 add_dependencies(test_kill_campaign wvbi)

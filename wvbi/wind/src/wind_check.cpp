@@ -6,8 +6,10 @@
 #include <cmath>
 #include <fstream>
 #include <numbers>
+#include <sstream>
 #include <stdexcept>
 
+#include "meshio/atomic_file.hpp"
 #include "meshio/library_locks.hpp"
 
 namespace wvbi::wind {
@@ -191,12 +193,14 @@ WindCheckReport check_wind(const WindFile& w,
 }
 
 void write_check_csv(const WindCheckReport& r, const std::string& prefix) {
-  auto open = [&](const std::string& name) {
-    std::ofstream f(prefix + name);
-    if (!f) throw std::runtime_error("cannot write '" + prefix + name + "'");
-    f.precision(10);
-    return f;
+  // Each file is built in memory and published through meshio's AtomicFile (checked writes,
+  // fsync, rename): a full disk leaves the previous file, never a truncated one.
+  struct Csv : std::ostringstream {
+    std::string target;
+    explicit Csv(std::string t) : target(std::move(t)) { precision(10); }
+    void publish() { write_file_atomically(target, str()); }
   };
+  auto open = [&](const std::string& name) { return Csv(prefix + name); };
   const char* comp = "uvw";
   {
     auto f = open("_psd.csv");
@@ -205,6 +209,7 @@ void write_check_csv(const WindCheckReport& r, const std::string& prefix) {
       f << p.node + 1 << ',' << comp[p.comp] << "_hat," << p.band.f_lo << ',' << p.band.f_hi << ','
         << p.band.f_center << ',' << p.band.hi - p.band.lo << ',' << p.measured << ',' << p.target
         << ',' << (p.target > 0 ? p.measured / p.target : 0.0) << '\n';
+    f.publish();
   }
   {
     auto f = open("_coherence.csv");
@@ -213,6 +218,7 @@ void write_check_csv(const WindCheckReport& r, const std::string& prefix) {
       f << c.a + 1 << ',' << c.b + 1 << ',' << comp[c.comp] << "_hat," << c.band.f_lo << ','
         << c.band.f_hi << ',' << c.band.f_center << ',' << c.band.hi - c.band.lo << ','
         << c.measured << ',' << c.target << '\n';
+    f.publish();
   }
   {
     auto f = open("_stats.csv");
@@ -228,6 +234,7 @@ void write_check_csv(const WindCheckReport& r, const std::string& prefix) {
           << s.target_std_band[static_cast<std::size_t>(c)];
       f << '\n';
     }
+    f.publish();
   }
 }
 
