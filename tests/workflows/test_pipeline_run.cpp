@@ -2,6 +2,8 @@
 // lock file, --locked, determinism across worker counts, failures and --keep-going.
 #include <boost/test/unit_test.hpp>
 
+#include <memory>
+
 #include "pipeline_fixture.hpp"
 #include "workflows/pipeline/canonical.hpp"
 #include "workflows/pipeline/executor.hpp"
@@ -40,8 +42,10 @@ struct Loaded {
   LockFile lock;
   Plan plan;
   explicit Loaded(const std::filesystem::path& f, std::set<std::string> force = {})
-      : p(load_pipeline_or_throw(f, test::echo_registry())), store(p.store_dir),
-        lock(read_lock(p.lock_file)), plan(make_plan(p, store, lock, force)) {}
+      : Loaded(load_pipeline_or_throw(f, test::echo_registry()), std::move(force)) {}
+  explicit Loaded(Pipeline loaded, std::set<std::string> force = {})
+      : p(std::move(loaded)), store(p.store_dir), lock(read_lock(p.lock_file)),
+        plan(make_plan(p, store, lock, force)) {}
 };
 
 RunReport run(const Loaded& l, int jobs, bool keep_going = false) {
@@ -151,6 +155,17 @@ BOOST_AUTO_TEST_CASE(locked_mode_lists_every_difference) {
   const auto bad = lock_mismatches(changed.p, changed.plan, changed.lock);
   BOOST_TEST(bad.size() == 10u);  // the echo stage uses the seed
   BOOST_TEST(bad[0].find("changed seed") != std::string::npos, bad[0]);
+  // Run with seed 2022 (the lock now records it), then go back to 2021: every task is cached in
+  // the store again, yet differs from the lock, and the reason is still named (a cached task's
+  // plan carries no record, lock_mismatches builds it).
+  { Loaded l(f); run(l, 2); }
+  text.replace(text.find("seed: 2022"), 10, "seed: 2021");
+  std::ofstream(f) << text;
+  Loaded back(f);
+  BOOST_TEST(back.plan.to_run() == 0u);
+  const auto back_bad = lock_mismatches(back.p, back.plan, back.lock);
+  BOOST_TEST_REQUIRE(back_bad.size() == 10u);
+  BOOST_TEST(back_bad[0].find("changed seed (seed 2022 -> 2021)") != std::string::npos, back_bad[0]);
 }
 
 BOOST_AUTO_TEST_CASE(a_failure_stops_dependents_and_keep_going_runs_the_rest) {
@@ -255,6 +270,63 @@ steps:
   BOOST_TEST(m.find("over: 'recrd' is not a matrix variable (did you mean 'record'?)") != std::string::npos);
   BOOST_TEST(m.find("over: step 'base' does not vary over 'record'") != std::string::npos);
   BOOST_TEST(m.find("step 'c' uses $record and gathers step 'wind' over it") != std::string::npos);
+}
+
+// make_plan writes each key's canonical text directly (no YAML node per task); it must be
+// byte-identical to the canonical text of the YAML mapping that keys were first defined by, or
+// every existing store would silently be invalidated. Oracle: that mapping, built from the
+// task's record, through canonical_text.
+BOOST_AUTO_TEST_CASE(task_keys_are_the_canonical_yaml_mapping) {
+  Scratch s;
+  const auto f = s.write("p.yaml", R"(pipeline: keys
+seed: 9007199254740991
+matrix: {beta_deg: [30, 60.0], record: [0, 1]}
+steps:
+  deck: {kind: echo, text: "1e5", value: 0.1, file: deck.txt}
+  wind: {kind: echo, text: "w-${beta_deg}-${record}", value: $beta_deg, inputs: [{from: deck}]}
+  risk: {kind: echo, text: "null", inputs: [{from: wind, over: record}, {from: deck}]}
+  field:
+    kind: wind
+    points: [[0, 10], [20.5, 12]]
+    beta_deg: $beta_deg
+    record: $record
+    profile: {model: log, z0_m: 0.05, reference_speed_mps: 20, reference_height_m: lowest}
+    dt_s: 0.25
+    duration_s: 16
+)");
+  s.write("deck.txt", "a deck\n");
+  static StageRegistry stages = [] {
+    StageRegistry r = StageRegistry::extending(StageRegistry::builtin());
+    r.add(test::make_echo_stage());
+    return r;
+  }();
+  const auto load = [&] {
+    auto l = std::make_unique<Loaded>(load_pipeline_or_throw(f, stages));
+    return l;
+  };
+  auto lp = load();
+  Loaded& l = *lp;
+  BOOST_TEST_REQUIRE(l.p.tasks.size() == 11u);  // 1 + 4 + 2 (gathered over record) + 4
+  for (std::size_t i = 0; i < l.p.tasks.size(); ++i) {
+    const YAML::Node rec = task_record(l.p, l.plan, i);
+    YAML::Node keyed(YAML::NodeType::Map);
+    keyed["kind"] = rec["kind"];
+    keyed["code_version"] = rec["code_version"];
+    keyed["params"] = rec["params"];
+    if (rec["seed"]) keyed["seed"] = rec["seed"];
+    YAML::Node hashes(YAML::NodeType::Sequence);
+    for (const auto& e : rec["input_files"]) hashes.push_back(e["sha256"]);
+    keyed["input_files"] = hashes;
+    keyed["inputs"] = rec["inputs"];
+    BOOST_TEST(l.plan.tasks[i].key == sha256_hex(canonical_text(keyed)), l.p.tasks[i].id);
+    BOOST_TEST(rec["key"].as<std::string>() == l.plan.tasks[i].key);
+  }
+  // A first plan builds every record (the tasks run); a no-op plan builds none.
+  for (const auto& tp : l.plan.tasks) BOOST_TEST(tp.record.IsMap());
+  BOOST_TEST_REQUIRE(run(l, 2).ok());
+  const auto again = load();
+  BOOST_TEST(again->plan.to_run() == 0u);
+  for (const auto& tp : again->plan.tasks) BOOST_TEST(tp.record.IsNull());
 }
 
 BOOST_AUTO_TEST_SUITE_END()

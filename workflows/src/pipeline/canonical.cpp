@@ -27,7 +27,7 @@ std::string normalised_number(const std::string& s) {
   return fmt::format("{}", v);  // shortest round-trip form
 }
 
-static void append_quoted(std::string& out, const std::string& s) {
+void append_canonical_string(std::string& out, const std::string& s) {
   out += '"';
   for (const char c : s) {
     switch (c) {
@@ -45,32 +45,30 @@ static void append_quoted(std::string& out, const std::string& s) {
   out += '"';
 }
 
+void append_canonical_scalar(std::string& out, const std::string& s) {
+  const std::string num = normalised_number(s);
+  if (!num.empty())
+    out += num;
+  else if (s == "true" || s == "false")
+    out += s;
+  else if (s == "~" || s == "null")
+    out += "null";
+  else
+    append_canonical_string(out, s);
+}
+
 static void append_canonical(std::string& out, const YAML::Node& n) {
   switch (n.Type()) {
     case YAML::NodeType::Undefined:
     case YAML::NodeType::Null:
       out += "null";
       return;
-    case YAML::NodeType::Scalar: {
-      const std::string& s = n.Scalar();
-      if (n.Tag() != "!") {  // plain scalar: may be a number, a boolean or null
-        const std::string num = normalised_number(s);
-        if (!num.empty()) {
-          out += num;
-          return;
-        }
-        if (s == "true" || s == "false") {
-          out += s;
-          return;
-        }
-        if (s == "~" || s == "null") {
-          out += "null";
-          return;
-        }
-      }
-      append_quoted(out, s);
+    case YAML::NodeType::Scalar:
+      if (n.Tag() == "!")  // quoted: a string whatever it looks like
+        append_canonical_string(out, n.Scalar());
+      else
+        append_canonical_scalar(out, n.Scalar());
       return;
-    }
     case YAML::NodeType::Sequence: {
       out += '[';
       bool first = true;
@@ -90,7 +88,7 @@ static void append_canonical(std::string& out, const YAML::Node& n) {
       for (const auto& [k, v] : sorted) {
         if (!first) out += ',';
         first = false;
-        append_quoted(out, k);
+        append_canonical_string(out, k);
         out += ':';
         append_canonical(out, v);
       }

@@ -80,6 +80,90 @@ void explain(const YAML::Node& old, const TaskPlan& now, TaskPlan& out) {
 
 }  // namespace
 
+namespace {
+
+// The key's text: canonical_text of the mapping {kind, code_version, params, seed (if the stage
+// uses it), input_files: [their SHA-256], inputs: {step: key or [keys]}}, written directly in
+// canonical order (keys sorted) instead of through a YAML node: building ~20 yaml-cpp nodes per
+// task was most of a no-op run's time. Byte-identical to the YAML route (test_task_keys), or
+// every existing store would be invalidated.
+std::string key_text(const Pipeline& p, const Plan& plan, std::size_t i) {
+  const Task& t = p.tasks[i];
+  const Step& st = p.step_of(t);
+  const TaskPlan& tp = plan.tasks[i];
+  std::map<std::string, std::string> inputs;  // step -> canonical text of its key(s), sorted
+  for (const auto& [name, ti] : t.inputs) append_canonical_scalar(inputs[name], plan.tasks[ti].key);
+  for (const auto& [name, set] : t.input_sets) {
+    std::string& v = inputs[name] = "[";
+    for (std::size_t k = 0; k < set.size(); ++k) {
+      if (k) v += ',';
+      append_canonical_scalar(v, plan.tasks[set[k]].key);
+    }
+    v += ']';
+  }
+  std::string s = "{\"code_version\":";
+  append_canonical_scalar(s, st.stage->code_version());
+  s += ",\"input_files\":[";
+  for (std::size_t k = 0; k < tp.input_file_hashes.size(); ++k) {
+    if (k) s += ',';
+    append_canonical_scalar(s, tp.input_file_hashes[k]);
+  }
+  s += "],\"inputs\":{";
+  bool first = true;
+  for (const auto& [name, v] : inputs) {
+    if (!first) s += ',';
+    first = false;
+    append_canonical_string(s, name);
+    s += ':';
+    s += v;
+  }
+  s += "},\"kind\":";
+  append_canonical_scalar(s, st.kind);
+  // canonical_text normalises numbers itself: the same text as of normalised_copy(canonical).
+  s += ",\"params\":";
+  s += t.parsed.canonical ? canonical_text(t.parsed.canonical) : std::string("{}");
+  if (st.stage->uses_seed()) {
+    s += ",\"seed\":";
+    append_canonical_scalar(s, std::to_string(p.seed));
+  }
+  s += '}';
+  return s;
+}
+
+}  // namespace
+
+YAML::Node task_record(const Pipeline& p, const Plan& plan, std::size_t i) {
+  const Task& t = p.tasks[i];
+  const Step& st = p.step_of(t);
+  const TaskPlan& tp = plan.tasks[i];
+  YAML::Node rec(YAML::NodeType::Map);
+  rec["task"] = t.id;
+  rec["step"] = st.name;
+  rec["kind"] = st.kind;
+  rec["code_version"] = st.stage->code_version();
+  rec["params"] = t.parsed.canonical ? normalised_copy(t.parsed.canonical)
+                                     : YAML::Node(YAML::NodeType::Map);
+  if (st.stage->uses_seed()) rec["seed"] = p.seed;
+  YAML::Node files(YAML::NodeType::Sequence);
+  for (std::size_t k = 0; k < t.parsed.input_files.size(); ++k) {
+    YAML::Node e;
+    e["path"] = t.parsed.input_files[k].string();
+    e["sha256"] = tp.input_file_hashes.at(k);
+    files.push_back(e);
+  }
+  rec["input_files"] = files;
+  YAML::Node inputs(YAML::NodeType::Map);
+  for (const auto& [name, ti] : t.inputs) inputs[name] = plan.tasks[ti].key;
+  for (const auto& [name, set] : t.input_sets) {
+    YAML::Node keys(YAML::NodeType::Sequence);
+    for (std::size_t ti : set) keys.push_back(plan.tasks[ti].key);
+    inputs[name] = keys;
+  }
+  rec["inputs"] = inputs;
+  rec["key"] = tp.key;
+  return rec;
+}
+
 Plan make_plan(const Pipeline& p, const Store& store, const LockFile& lock,
                const std::set<std::string>& force_steps) {
   Plan plan;
@@ -88,56 +172,26 @@ Plan make_plan(const Pipeline& p, const Store& store, const LockFile& lock,
     const Task& t = p.tasks[i];
     const Step& st = p.step_of(t);
     TaskPlan& tp = plan.tasks[i];
-    YAML::Node rec(YAML::NodeType::Map);
-    rec["task"] = t.id;
-    rec["step"] = st.name;
-    rec["kind"] = st.kind;
-    rec["code_version"] = st.stage->code_version();
-    rec["params"] = t.parsed.canonical ? normalised_copy(t.parsed.canonical)
-                                       : YAML::Node(YAML::NodeType::Map);
-    if (st.stage->uses_seed()) rec["seed"] = p.seed;
-    YAML::Node files(YAML::NodeType::Sequence);
-    YAML::Node file_hashes(YAML::NodeType::Sequence);
-    for (const auto& f : t.parsed.input_files) {
-      YAML::Node e;
-      e["path"] = f.string();
-      e["sha256"] = store.input_file_hash(f);
-      files.push_back(e);
-      file_hashes.push_back(e["sha256"]);
-    }
-    rec["input_files"] = files;
-    YAML::Node inputs(YAML::NodeType::Map);
-    for (const auto& [name, ti] : t.inputs) inputs[name] = plan.tasks[ti].key;
-    for (const auto& [name, set] : t.input_sets) {
-      YAML::Node keys(YAML::NodeType::Sequence);
-      for (std::size_t ti : set) keys.push_back(plan.tasks[ti].key);
-      inputs[name] = keys;
-    }
-    rec["inputs"] = inputs;
+    for (const auto& f : t.parsed.input_files)
+      tp.input_file_hashes.push_back(store.input_file_hash(f));
     // The key covers what determines the bytes; names and paths are recorded but not hashed.
-    YAML::Node keyed(YAML::NodeType::Map);
-    keyed["kind"] = rec["kind"];
-    keyed["code_version"] = rec["code_version"];
-    keyed["params"] = rec["params"];
-    if (rec["seed"]) keyed["seed"] = rec["seed"];
-    keyed["input_files"] = file_hashes;
-    keyed["inputs"] = inputs;
-    tp.key = sha256_hex(canonical_text(keyed));
-    rec["key"] = tp.key;
-    tp.record = rec;
+    tp.key = sha256_hex(key_text(p, plan, i));
     if (force_steps.count(st.name)) {
       tp.reason = Reason::Forced;
       tp.detail = "--force " + st.name;
     } else if (const EntryCheck c = store.check(tp.key); c.good()) {
       tp.reason = Reason::Cached;
+      continue;  // no record: a no-op run builds none (see TaskPlan::record)
     } else if (c.state == EntryCheck::State::Damaged) {
       tp.reason = Reason::Damaged;  // never trusted: reported with its task and run again
       tp.detail = c.problem;
-    } else if (const YAML::Node* old = lock.find(t.id)) {
-      explain(*old, tp, tp);
-    } else {
-      tp.reason = Reason::New;
     }
+    tp.record = task_record(p, plan, i);
+    if (tp.reason == Reason::Forced || tp.reason == Reason::Damaged) continue;
+    if (const YAML::Node* old = lock.find(t.id))
+      explain(*old, tp, tp);
+    else
+      tp.reason = Reason::New;
   }
   return plan;
 }
@@ -151,8 +205,9 @@ std::vector<std::string> lock_mismatches(const Pipeline& p, const Plan& plan, co
       out.push_back(fmt::format("{}: not in the lock file", p.tasks[i].id));
       continue;
     }
-    TaskPlan why;
-    explain(*lock.find(p.tasks[i].id), plan.tasks[i], why);
+    TaskPlan why = plan.tasks[i];
+    if (!why.record.IsMap()) why.record = task_record(p, plan, i);  // a cached task has none
+    explain(*lock.find(p.tasks[i].id), why, why);
     out.push_back(fmt::format("{}: {} ({})", p.tasks[i].id, reason_name(why.reason), why.detail));
   }
   return out;

@@ -13,6 +13,12 @@ namespace wvbi::workflows::pipeline {
 
 std::string canonical_text(const YAML::Node& node);
 
+// The pieces of canonical_text, for writing a canonical mapping without building its YAML node
+// (the task keys of make_plan): a plain scalar (number, boolean, null or string) and a string
+// (always quoted), appended to `out`.
+void append_canonical_scalar(std::string& out, const std::string& plain_scalar);
+void append_canonical_string(std::string& out, const std::string& s);
+
 // A plain (unquoted) scalar that reads as a finite number, normalised; "" if it is not a number.
 std::string normalised_number(const std::string& scalar);
 

@@ -22,7 +22,11 @@ const char* reason_name(Reason r);  // "cached", "new", "changed parameter", ...
 
 struct TaskPlan {
   std::string key;
-  YAML::Node record;  // the manifest without output and timing: kind, params, hashes, ...
+  std::vector<std::string> input_file_hashes;  // SHA-256 of each of Task::parsed.input_files
+  // The manifest without output and timing (kind, params, hashes, ...), for the tasks that do
+  // not come from the store; a cached task has a null node (a no-op run builds no YAML):
+  // task_record().
+  YAML::Node record;
   Reason reason = Reason::New;
   std::string detail;  // e.g. "fmax_hz: 5 -> 6", "input file bridge.inp changed"
   bool runs() const { return reason != Reason::Cached; }
@@ -35,6 +39,10 @@ struct Plan {
 
 Plan make_plan(const Pipeline& p, const Store& store, const LockFile& lock,
                const std::set<std::string>& force_steps);
+
+// The record of task i (what TaskPlan::record holds for the tasks that run); needs the keys of
+// the tasks it reads, so only after make_plan has planned those.
+YAML::Node task_record(const Pipeline& p, const Plan& plan, std::size_t i);
 
 // Tasks whose key differs from (or is missing in) the lock: "id: reason" lines; empty if none.
 std::vector<std::string> lock_mismatches(const Pipeline& p, const Plan& plan, const LockFile& lock);
