@@ -50,6 +50,10 @@ void load_sources(const fs::path& file, bool is_main, std::vector<fs::path>& sta
   auto src = std::make_unique<Source>();
   src->file = file.string();
   src->dir = file.parent_path();
+  // Stages resolve relative paths against an absolute base directory; for a file named without
+  // a directory each of 1,000 tasks asked the kernel for the working directory (getcwd: 6 % of
+  // a no-op run). The same directory, found once.
+  if (src->dir.empty()) src->dir = fs::current_path();
   try {
     src->root = config::load_yaml_file(src->file);
   } catch (const SourceError& e) {
