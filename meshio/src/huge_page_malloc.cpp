@@ -16,7 +16,12 @@ namespace wvbi {
 
 namespace {
 
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)  // clang says so this way, GCC by __SANITIZE_ADDRESS__
+#define WVBI_ASAN 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__) || defined(WVBI_ASAN)
 constexpr bool sanitized = true;  // the sanitizer's allocator ignores glibc's tunables
 #else
 constexpr bool sanitized = false;

@@ -40,8 +40,11 @@ inline std::string as_text(const std::uint8_t* data, std::size_t size) {
 }
 
 // A contract violation that is not a crash by itself: abort() in the fuzz executables (libFuzzer
-// keeps the input), an exception in test_fuzz_regressions.
+// keeps the input; their LLVMFuzzerInitialize calls abort_on_findings()), an exception in
+// test_fuzz_regressions (a Boost.Test failure naming the input), even when both are built in one
+// tree (preset ci-asan).
 [[noreturn]] void finding(const std::string& what);
+void abort_on_findings();
 
 // Runs one reader: a SourceError is the documented refusal; anything else escaping is a finding,
 // named with its dynamic type so that the report says what leaked.

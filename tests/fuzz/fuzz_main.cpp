@@ -2,6 +2,7 @@
 #include "fuzz_harness.hpp"
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  wvbi::fuzz::abort_on_findings();
   wvbi::fuzz::initialize();
   return 0;
 }

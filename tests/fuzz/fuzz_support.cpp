@@ -13,7 +13,10 @@ namespace fs = std::filesystem;
 
 namespace {
 fs::path g_scratch;
+bool g_abort = false;
 }
+
+void abort_on_findings() { g_abort = true; }
 
 void initialize() {
   if (!g_scratch.empty()) return;
@@ -44,11 +47,8 @@ void write_file(const fs::path& path, const std::uint8_t* data, std::size_t size
 void finding(const std::string& what) {
   std::fprintf(stderr, "wvbi-fuzz: FINDING: %s\n", what.c_str());
   std::fflush(stderr);
-#ifdef WVBI_FUZZ_ABORT
-  std::abort();  // libFuzzer records the input as a crash
-#else
+  if (g_abort) std::abort();  // libFuzzer records the input as a crash
   throw std::logic_error(what);
-#endif
 }
 
 }  // namespace wvbi::fuzz
