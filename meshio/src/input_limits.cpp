@@ -59,7 +59,7 @@ struct Fd {
 std::string input_file_problem(const std::string& path, std::size_t max_bytes, const char* what) {
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0)
-    return fmt::format("cannot open the {}: {}", what, std::strerror(errno));
+    return std::strerror(errno);  // the caller says what it could not open (tests pin that text)
   if (!S_ISREG(st.st_mode))
     return fmt::format("the {} is {}: wvbi reads regular files only", what, kind_of(st.st_mode));
   if (static_cast<std::size_t>(st.st_size) > max_bytes)

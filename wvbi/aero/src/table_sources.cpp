@@ -83,11 +83,19 @@ CoefficientTable read_table_csv(const std::filesystem::path& path, bool body,
   CoefficientTable t;
   t.source = "csv:" + path.string();
   std::string text;
-  try {  // regular files only, size-capped
-    text = meshio::read_input_file(path.string(), limits::data_file_bytes, "coefficient table");
+  // Regular files only, size-capped; the reason after the message the users know.
+  const std::string why =
+      meshio::input_file_problem(path.string(), limits::data_file_bytes, "coefficient table");
+  try {
+    if (why.empty())
+      text = meshio::read_input_file(path.string(), limits::data_file_bytes, "coefficient table");
   } catch (const SourceError& e) {
     for (const auto& d : e.diagnostics())
       diag.error(where, fmt::format("coefficient table '{}': {}", path.string(), d.message));
+    return t;
+  }
+  if (!why.empty()) {
+    diag.error(where, fmt::format("cannot open coefficient table '{}': {}", path.string(), why));
     return t;
   }
   std::istringstream in(text);
