@@ -3,7 +3,9 @@
 # Idempotent: when everything is present it only checks (well under a second) and prints nothing.
 #   scripts/install-deps.sh            build + test dependencies (calculix-ccx: the cross-check
 #                                      test tests/modal/test_ccx_crosscheck.cpp runs ccx; clang:
-#                                      the libFuzzer targets of tests/fuzz, scripts/fuzz-smoke.sh)
+#                                      the libFuzzer targets of tests/fuzz, scripts/fuzz-smoke.sh;
+#                                      chromium: tests/report/test_report_browser.cpp opens the
+#                                      report page in headless Chromium)
 #   scripts/install-deps.sh --cluster  also Slurm and munge (for the Slurm integration test)
 #   scripts/install-deps.sh --openfoam also OpenFOAM v1912, only to regenerate the aero test
 #                                      fixtures (tests/data/openfoam/make_fixtures.sh); no
@@ -17,7 +19,7 @@ packages=(
   libfmt-dev libspdlog-dev libssl-dev
   clang
   openmpi-bin libopenmpi-dev gnuplot-nox
-  calculix-ccx python3 python3-h5py python3-numpy python3-matplotlib
+  calculix-ccx python3 python3-h5py python3-numpy python3-matplotlib chromium
 )
 if [[ "${1:-}" == "--cluster" ]]; then
   packages+=(slurm-wlm munge)

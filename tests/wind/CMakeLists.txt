@@ -4,4 +4,4 @@ wvbi_add_test(test_wind_generator LABELS unit SOURCES test_wind_generator.cpp LI
 wvbi_add_test(test_wind_statistics LABELS unit SOURCES test_wind_statistics.cpp LIBS wvbi_wind TIMEOUT 120)
 wvbi_add_test(test_wind_cli LABELS integration SOURCES test_wind_cli.cpp LIBS wvbi_wind)
 add_dependencies(test_wind_cli wvbi)
-wvbi_add_test(test_wind_welch LABELS unit SOURCES test_wind_welch.cpp LIBS wvbi_core)
+wvbi_add_test(test_wind_welch LABELS unit SOURCES test_wind_welch.cpp LIBS wvbi_wind)

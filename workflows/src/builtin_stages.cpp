@@ -12,6 +12,7 @@
   X(vbi)                       \
   X(road)                      \
   X(aggregate)                 \
+  X(report)                    \
   /* end of the list: add X(<kind>) \ lines above */
 
 namespace wvbi::workflows {

@@ -26,8 +26,37 @@ std::string escape_html(const std::string& text) {
 
 namespace {
 
+// Every element id inside the SVG, and every reference to one (href="#id", url(#id)), gets the
+// figure's id as a prefix: gnuplot names its canvas, plots and point symbols the same in every
+// SVG, and ids must be unique in one HTML page (a reference would otherwise find another
+// figure's element).
+std::string prefix_ids(const std::string& svg, const std::string& prefix) {
+  std::string out;
+  out.reserve(svg.size() + svg.size() / 20);
+  std::size_t i = 0;
+  auto starts = [&](const char* token) { return svg.compare(i, std::char_traits<char>::length(token), token) == 0; };
+  while (i < svg.size()) {
+    if (starts(" id=\"") || starts(" id='")) {
+      out.append(svg, i, 5);
+      out += prefix + "-";
+      i += 5;
+    } else if (starts("href=\"#") || starts("href='#")) {
+      out.append(svg, i, 7);
+      out += prefix + "-";
+      i += 7;
+    } else if (starts("url(#")) {
+      out.append(svg, i, 5);
+      out += prefix + "-";
+      i += 5;
+    } else {
+      out += svg[i++];
+    }
+  }
+  return out;
+}
+
 // The <svg ...>...</svg> element of a standalone SVG document (its XML prolog and DOCTYPE are
-// not allowed inside HTML).
+// not allowed inside HTML), with its ids made unique in the page.
 std::string inline_svg(const HtmlFigure& f) {
   const auto start = f.svg.find("<svg");
   const auto end = f.svg.rfind("</svg>");
@@ -39,7 +68,7 @@ std::string inline_svg(const HtmlFigure& f) {
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (lower.find("<script") != std::string::npos)
     throw std::invalid_argument("report: figure '" + f.id + "' carries a script");
-  return s;
+  return prefix_ids(s, f.id);
 }
 
 void check_id(const std::string& id) {
