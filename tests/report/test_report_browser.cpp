@@ -3,6 +3,8 @@
 // expected figure as an <svg> that was laid out with drawn data paths, the page must carry no
 // script and fetch nothing, and a screenshot must not be blank (decoded with /usr/bin/python3's
 // zlib). Skipped with a message where Chromium or gnuplot is missing.
+#include <unistd.h>
+
 #include <boost/test/unit_test.hpp>
 
 #include <filesystem>
@@ -11,6 +13,8 @@
 #include <regex>
 #include <sstream>
 #include <string>
+
+#include <yaml-cpp/yaml.h>
 
 #include "external_tools.hpp"
 #include "run_command.hpp"
@@ -89,7 +93,6 @@ BOOST_AUTO_TEST_CASE(small_study_page_renders_every_figure_offline,
   BOOST_TEST(dom.out.find("SCRIPTS 0") != std::string::npos);
   BOOST_TEST(dom.out.find("EXTERNAL 0") != std::string::npos);
   const std::regex fig("FIGURE ([a-z-]+) svg ([01]) width ([0-9]+) height ([0-9]+) paths ([0-9]+) drawn ([0-9]+)");
-  std::map<std::string, std::smatch> figures;
   std::map<std::string, int> drawn;
   for (auto it = std::sregex_iterator(dom.out.begin(), dom.out.end(), fig); it != std::sregex_iterator(); ++it) {
     const auto& m = *it;
@@ -128,6 +131,52 @@ BOOST_AUTO_TEST_CASE(small_study_page_renders_every_figure_offline,
   BOOST_TEST(w == 1000);
   BOOST_TEST(colours > 50);
   BOOST_TEST(ink > 0.02);
+}
+
+// `wvbi report` alone, on the same outputs (--input STEP=FILE), and its errors: a wind node that
+// is not in the field, a vehicle that is not in the run, each named with its file.
+BOOST_AUTO_TEST_CASE(stand_alone_run_and_its_errors,
+                     *boost::unit_test::precondition(wvbi::test::needs_tools({"gnuplot"}, "gnuplot-nox"))) {
+  Scratch s;
+  for (const char* d : {"pipeline", "deck", "report"})
+    fs::copy(fs::path(WVBI_SOURCE_DIR) / "examples" / d, s.dir / d, fs::copy_options::recursive);
+  const fs::path pipeline = s.dir / "report" / "small-study.yaml";
+  const auto run = shell(std::string(WVBI_EXE) + " -q run " + pipeline.string() + " -j 2");
+  BOOST_TEST_REQUIRE(run.status == 0, run.out);
+  const YAML::Node lock = YAML::LoadFile((s.dir / "report" / "small-study.lock").string());
+  auto output = [&](const std::string& task) {
+    const std::string key = lock["tasks"][task]["key"].as<std::string>();
+    return (s.dir / "report" / ".wvbi" / "objects" / key.substr(0, 2) / key / "output.h5").string();
+  };
+  const std::string inputs = " --input bridge=" + output("bridge") + " --input w=" + output("sample_wind") +
+                             " --input run=" + output("sample_crossing");
+  std::ofstream(s.dir / "alone.yaml") << "report:\n  title: alone\n  modal: {from: bridge}\n  wind: {from: w}\n"
+                                         "  vbi: {from: run}\n";
+  const fs::path page = s.dir / "alone.html";
+  const auto ok = shell(std::string(WVBI_EXE) + " report " + (s.dir / "alone.yaml").string() + " -o " +
+                        page.string() + inputs);
+  BOOST_TEST_REQUIRE(ok.status == 0, ok.out);
+  const std::string html = slurp(page);
+  for (const char* id : {"fig-wind-spectra", "fig-wind-coherence", "fig-crossing-eta"})
+    BOOST_TEST(html.find(std::string("<figure id=\"") + id + "\">") != std::string::npos, id);
+  BOOST_TEST(html.find("(run alone)") != std::string::npos);
+
+  std::ofstream(s.dir / "bad.yaml") << "wind: {from: w}\nspectra: {node: 999999}\n";
+  const auto bad = shell(std::string(WVBI_EXE) + " report " + (s.dir / "bad.yaml").string() + " -o " +
+                         (s.dir / "bad.html").string() + inputs);
+  BOOST_TEST(bad.status != 0);
+  BOOST_TEST(bad.out.find("node 999999 is not a point of the wind field") != std::string::npos, bad.out);
+  BOOST_TEST(!fs::exists(s.dir / "bad.html"));  // nothing published on failure
+  std::ofstream(s.dir / "bad2.yaml") << "vbi: {from: run}\nvehicle: bus\n";
+  const auto bad2 = shell(std::string(WVBI_EXE) + " report " + (s.dir / "bad2.yaml").string() + " -o " +
+                          (s.dir / "bad2.html").string() + inputs);
+  BOOST_TEST(bad2.status != 0);
+  BOOST_TEST(bad2.out.find("has no vehicle 'bus'") != std::string::npos, bad2.out);
+  std::ofstream(s.dir / "bad3.yaml") << "vbi: {from: run}\nvehicel: bus\n";
+  const auto bad3 = shell(std::string(WVBI_EXE) + " report " + (s.dir / "bad3.yaml").string() + " -o " +
+                          (s.dir / "bad3.html").string() + inputs);
+  BOOST_TEST(bad3.out.find("bad3.yaml:2:1: error:") != std::string::npos, bad3.out);
+  BOOST_TEST(bad3.out.find("did you mean 'vehicle'") != std::string::npos, bad3.out);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

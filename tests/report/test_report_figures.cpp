@@ -2,6 +2,7 @@
 // checks: bands of ±1σ where the data have them, thinning that keeps every peak, unique ids.
 #include <boost/test/unit_test.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -35,8 +36,13 @@ BOOST_AUTO_TEST_CASE(thinning_keeps_every_bucket_extreme_in_order) {
 BOOST_AUTO_TEST_CASE(risk_figure_has_a_band_per_ratio_and_the_crossings_as_points) {
   std::vector<study::CrossingPeaks> c;
   for (double beta : {45.0, 90.0})
-    for (long r = 0; r < 3; ++r)
-      c.push_back({beta, r, {0.1 * (r + 1), 0.2 + 0.01 * r, 0.3 + beta / 1000}, false, false});
+    for (long r = 0; r < 3; ++r) {
+      study::CrossingPeaks p;
+      p.beta_deg = beta;
+      p.record = r;
+      p.peak = {0.1 * static_cast<double>(r + 1), 0.2 + 0.01 * static_cast<double>(r), 0.3 + beta / 1000};
+      c.push_back(p);
+    }
   const auto by = study::statistics_by_angle(c);
   const plot::Figure f = risk_figure(by, c);
   BOOST_TEST(f.series.size() == 6u);

@@ -111,8 +111,9 @@ HtmlSection wind_section(const ResolvedInput& in, const SpectraConfig& sc) {
                            : wind::default_welch_segment(len);
   if (o.segment > len / 2)
     throw std::runtime_error(fmt::format(
-        "report: spectra.segment_s = {} s is more than half the wind record of {} ({} s): fewer than "
-        "two segments to average", *sc.segment_s, file.string(), static_cast<double>(len) * w.config.dt_s));
+        "report: a Welch segment of {} s is more than half the wind record of {} ({} s): fewer than "
+        "two segments to average (spectra.segment_s)",
+        static_cast<double>(o.segment) * w.config.dt_s, file.string(), static_cast<double>(len) * w.config.dt_s));
   const wind::NodeSpectra spectra = wind::node_spectra(w, node, o);
   const wind::PairCoherence coherence = wind::pair_coherence(w, a, b, o);
   const double beta = w.config.beta_deg;
@@ -186,7 +187,9 @@ HtmlSection deck_section(const std::vector<ResolvedInput>& inputs) {
   HtmlTable t;
   t.caption = "Largest peak displacement along the deck per beta (mean over runs)";
   t.header = {"beta (deg)", "runs", "max peak r_y (m)", "at x (m)", "max peak r_z (m)", "at x (m)"};
-  for (const auto& [beta, acc] : by_beta) {
+  for (const auto& entry : by_beta) {
+    const double beta = entry.first;
+    const Acc& acc = entry.second;
     auto stats = [&](const std::vector<std::vector<double>>& runs_v) {
       DeckPeaks d;
       d.beta_deg = beta;
