@@ -1,13 +1,27 @@
 # A small study on the three-span deck for the report's integration test: the modal basis once,
-# a wind field, a buffeting response and a crossing per (beta, record), a road per record, and the
-# report over all of them (buffeting gathered over beta and record; one sample crossing and its
-# wind, the same tasks as crossing[beta_deg=45,record=0] and wind[beta_deg=45,record=0]).
+# a wind field, a buffeting response and a crossing per (beta, record), one road, the risk
+# aggregate over the crossings, and the report over all of them (buffeting gathered over beta and
+# record; one sample crossing and its wind, the same tasks as crossing[beta_deg=45,record=0] and
+# wind[beta_deg=45,record=0]). The reference long bridge's study with its report:
+# examples/skew-study/.
 pipeline: report-small
 seed: 2021
 include: [../pipeline/wind-defaults.yaml]
 defaults:
   wind:
     duration_s: 40
+  vbi:                     # every crossing: the swept ones and the sample
+    modes: {from: bridge}
+    coefficients: {B_m: 12, D_m: 2.2, CD: 1.2, CL: -0.2, CM: 0.05, dCD_per_rad: 0, dCL_per_rad: 4.0, dCM_per_rad: 1.0}
+    deck_set: DECK
+    damping_ratio: 0.01
+    dt_s: 0.01
+    approach_length_m: 20
+    lanes:
+      - {name: upwind, deck_set: DECK, eccentricity_m: 0.73, road: {from: road}}
+    vehicles:
+      - {vehicle: {from: truck}, lane: upwind, speed_kmh: -64.4}
+    monitor_nodes: [21]
 matrix:
   beta_deg: [45, 90]
   record: [0, 1]
@@ -49,23 +63,19 @@ steps:
     deck_x_m: [0, 100]
     approach_m: [20, 20]
     wheel_lines: {centre_y_m: 0.73, half_spacing_m: 1.1, correlation: isotropic}
+  crossing:
+    kind: vbi
+    wind: {from: wind}
   sample_crossing:
     kind: vbi
-    modes: {from: bridge}
     wind: {from: sample_wind}
-    coefficients: {B_m: 12, D_m: 2.2, CD: 1.2, CL: -0.2, CM: 0.05, dCD_per_rad: 0, dCL_per_rad: 4.0, dCM_per_rad: 1.0}
-    deck_set: DECK
-    damping_ratio: 0.01
-    dt_s: 0.01
-    approach_length_m: 20
-    lanes:
-      - {name: upwind, deck_set: DECK, eccentricity_m: 0.73, road: {from: road}}
-    vehicles:
-      - {vehicle: {from: truck}, lane: upwind, speed_kmh: -64.4}
-    monitor_nodes: [21]
+  risk:
+    kind: aggregate
+    runs: {from: crossing, over: [beta_deg, record]}
   page:
     kind: report
     title: Small skew-wind study (three-span deck)
+    aggregate: {from: risk}
     vbi: {from: sample_crossing}
     wind: {from: sample_wind}
     modal: {from: bridge}

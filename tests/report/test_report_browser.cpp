@@ -80,7 +80,8 @@ BOOST_AUTO_TEST_CASE(small_study_page_renders_every_figure_offline,
   BOOST_TEST(without_ns.find("http") == std::string::npos);
   // The parameters and the provenance of every step are tabled.
   for (const char* text : {"Parameters of every step", "Provenance", "sample_crossing", "truck", "road",
-                           "response", "task key", "speed_kmh", "beta_deg"})
+                           "response", "risk", "wvbi-risk-aggregate", "task key", "speed_kmh", "beta_deg",
+                           "Critical wind incidence angles found", "The paper finds 40 to 70 deg"})
     BOOST_TEST(html.find(text) != std::string::npos, text);
 
   // Chromium's DOM of the page, inspected from a test-only frame (the page has no script).
@@ -102,9 +103,10 @@ BOOST_AUTO_TEST_CASE(small_study_page_renders_every_figure_offline,
     BOOST_TEST(std::stoi(m[4]) > 150, m.str());
     drawn[m[1]] = std::stoi(m[6]);
   }
-  // Every figure this study has inputs for (no aggregate here), each with its data drawn: at
-  // least as many drawn paths as the figure has series, plus the axes' frame and grid.
+  // Every figure of the page, each with its data drawn: at least as many drawn paths as the
+  // figure has series, plus the axes' frame and grid.
   const std::map<std::string, int> expected = {
+      {"fig-risk-beta", 6},
       {"fig-crossing-psi", 1}, {"fig-crossing-ur", 1},        {"fig-crossing-fy", 6},
       {"fig-crossing-fz", 4},  {"fig-crossing-eta", 3},       {"fig-deck-peak-lateral", 2},
       {"fig-deck-peak-vertical", 2}, {"fig-wind-spectra", 6}, {"fig-wind-coherence", 4}};

@@ -43,7 +43,7 @@ const std::filesystem::path& single(const ResolvedInput& in) {
 
 HtmlSection risk_section(const ResolvedInput& in, std::vector<std::string>& findings) {
   const auto& file = single(in);
-  const RiskData r = read_risk(file.string());
+  const study::Aggregate r = study::read_aggregate_file(file.string());
   HtmlSection s;
   s.title = "Accident risk against the wind incidence angle (paper Fig. 16)";
   const auto found = risk_findings(r);
@@ -51,8 +51,8 @@ HtmlSection risk_section(const ResolvedInput& in, std::vector<std::string>& find
   s.paragraphs.push_back(fmt::format(
       "Vehicle '{}': for each beta, the mean over records of the peak risk ratios of Eq. (28) over "
       "the crossing, with a band of one standard deviation (sample, n - 1) above and below; the "
-      "points are the peaks of every crossing. From {} ({}).",
-      r.vehicle, in.label, file.filename().string()));
+      "points are the peaks of every crossing. {} crossings at {} angles, from {} ({}).",
+      r.vehicle, r.crossings.size(), r.by_angle.size(), in.label, file.filename().string()));
   s.paragraphs.insert(s.paragraphs.end(), found.begin(), found.end());
   s.figures.push_back(figure("fig-risk-beta", risk_figure(r.by_angle, r.crossings),
                              "Peak accident risk ratios eta_o, eta_s, eta_y against beta: mean +/- 1 sigma "
@@ -60,7 +60,7 @@ HtmlSection risk_section(const ResolvedInput& in, std::vector<std::string>& find
   HtmlTable t;
   t.caption = "Peak risk ratios per wind incidence angle (mean, standard deviation, maximum over records)";
   t.header = {"beta (deg)", "records", "eta_o mean", "eta_o std", "eta_o max", "eta_s mean", "eta_s std",
-              "eta_s max", "eta_y mean", "eta_y std", "eta_y max", "accidents", "lift-offs"};
+              "eta_s max", "eta_y mean", "eta_y std", "eta_y max", "accidents", "lift-offs", "critical"};
   for (const auto& a : r.by_angle) {
     std::vector<std::string> row = {num(a.beta_deg), std::to_string(a.records)};
     for (std::size_t k = 0; k < 3; ++k) {
@@ -70,6 +70,7 @@ HtmlSection risk_section(const ResolvedInput& in, std::vector<std::string>& find
     }
     row.push_back(std::to_string(a.accidents));
     row.push_back(std::to_string(a.lift_offs));
+    row.push_back(a.beta_deg >= r.critical.beta_min_deg && a.beta_deg <= r.critical.beta_max_deg ? "yes" : "");
     t.rows.push_back(std::move(row));
   }
   s.tables.push_back(std::move(t));
