@@ -26,13 +26,24 @@ defaults:
     # The truck's path: 0.73 m from the upwind girder's centroid (y = -6.5 m), towards the
     # bridge axis (ASSUMED side), wheel lines 2b = 2.2 m apart (Table 1).
     wheel_lines: {centre_y_m: -5.77, half_spacing_m: 1.1, correlation: isotropic}
-  vbi:                           # Sect. 5.3-5.4 and 6
+  vbi:                           # Sect. 5.3-5.4 and 6 (every crossing: the study's and the sample)
+    modes: {from: bridge}
+    aero: {from: aero}
+    deck_set: DECK_UP            # the deck wind acts on the upwind girder (Sect. 5.3)
+    monitor_nodes: [10625]       # MIDSPAN, upwind girder, x = 624.5 m
     damping_ratio: 0.01          # xi = 1 %
     dt_s: 0.01
     ramp_s: 10                   # the deck wind grows over the first 10 s (Sect. 5.3)
     approach_length_m: 50
     force_scale: 1
     mu_c: 0.7                    # Eq. (28)
+  buffeting:                     # Sect. 5.3, Fig. 14: the bridge under the same winds, no vehicle
+    modes: {from: bridge}
+    aero: {from: aero}
+    deck_set: DECK_UP            # forces on the upwind girder; peaks along it (envelope_set)
+    damping_ratio: 0.01
+    ramp_s: 10
+    monitor: {nodes: [10625]}
 steps:
   bridge:
     kind: modal
@@ -69,15 +80,50 @@ steps:
     record: $record
   crossing:                      # one truck per (beta, record, speed) on the upwind girder
     kind: vbi
-    modes: {from: bridge}
     wind: {from: wind}
-    aero: {from: aero}
-    deck_set: DECK_UP            # the deck wind acts on the upwind girder (Sect. 5.3)
     lanes:
       - {name: upwind, deck_set: DECK_UP, eccentricity_m: 0.73, road: {from: road}}
     vehicles:
       - {vehicle: {from: truck}, lane: upwind, speed_kmh: $speed_kmh}
-    monitor_nodes: [10625]       # MIDSPAN, upwind girder, x = 624.5 m
   risk:                          # Fig. 16: per beta, mean and std over the records
     kind: aggregate
     runs: {from: crossing, over: [beta_deg, record]}
+  # The report (docs/report.md). Its sample crossing (Fig. 15) and sample wind (Figs. 8, 12) are
+  # the study's record 0 at beta = 45 deg written out: the same parameters, hence the same task
+  # keys as crossing[beta_deg=45,record=0,...] and wind[beta_deg=45,record=0], served from the
+  # store without running again (every pipeline beside this file computes beta = 45 deg).
+  sample_wind:
+    kind: wind
+    points: {from: bridge, set: WIND_POINTS}
+    beta_deg: 45
+    record: 0
+  sample_road:
+    kind: road
+    record: 0
+  sample_crossing:
+    kind: vbi
+    wind: {from: sample_wind}
+    lanes:
+      - {name: upwind, deck_set: DECK_UP, eccentricity_m: 0.73, road: {from: sample_road}}
+    vehicles:
+      - {vehicle: {from: truck}, lane: upwind, speed_kmh: $speed_kmh}
+  # Fig. 14: the bridge without vehicle under every record at beta = 45, 90, 135 deg (the winds
+  # are the study's: same task keys as wind[beta_deg=...,record=...]).
+  wind45: {kind: wind, points: {from: bridge, set: WIND_POINTS}, beta_deg: 45, record: $record}
+  wind90: {kind: wind, points: {from: bridge, set: WIND_POINTS}, beta_deg: 90, record: $record}
+  wind135: {kind: wind, points: {from: bridge, set: WIND_POINTS}, beta_deg: 135, record: $record}
+  deck45: {kind: buffeting, wind: {from: wind45}}
+  deck90: {kind: buffeting, wind: {from: wind90}}
+  deck135: {kind: buffeting, wind: {from: wind135}}
+  page:                          # the page to hand over: one per vehicle case (speed)
+    kind: report
+    title: Skew-wind study of the reference long bridge (paper Sect. 5-6)
+    aggregate: {from: risk}
+    vbi: {from: sample_crossing}
+    wind: {from: sample_wind}
+    modal: {from: bridge}
+    buffeting:
+      - {from: deck45, over: record}
+      - {from: deck90, over: record}
+      - {from: deck135, over: record}
+    extra_steps: [{from: aero}, {from: truck}, {from: sample_road}]

@@ -1,14 +1,19 @@
 // CI's regression check of the whole study (docs/study.md): `wvbi run` of
 // examples/skew-study/small.yaml in a fresh store, then `wvbi regress` against the committed
-// baseline; a doctored baseline (one figure moved beyond its tolerance, one figure that the
-// results do not have) must fail with a table naming them.
+// baseline; the report page of the study holds every figure; a doctored baseline (one figure
+// moved beyond its tolerance, one figure that the results do not have) must fail with a table
+// naming them.
 #include <unistd.h>
 
 #include <boost/test/unit_test.hpp>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
+#include <yaml-cpp/yaml.h>
+
+#include "external_tools.hpp"
 #include "run_command.hpp"
 #include "wvbi/study/regression.hpp"
 
@@ -34,7 +39,9 @@ struct StudyCopy {
 };
 }  // namespace
 
-BOOST_AUTO_TEST_CASE(small_study_runs_and_matches_its_baseline) {
+// The study ends with its report page, drawn by gnuplot (installed by scripts/install-deps.sh).
+BOOST_AUTO_TEST_CASE(small_study_runs_and_matches_its_baseline,
+                     *boost::unit_test::precondition(test::needs_tools({"gnuplot"}, "gnuplot-nox"))) {
   StudyCopy s;
   const std::string pipeline = (s.dir / "small.yaml").string();
   const auto run = test::run_wvbi("-q run " + pipeline + " -j 2");
@@ -52,6 +59,29 @@ BOOST_AUTO_TEST_CASE(small_study_runs_and_matches_its_baseline) {
   int rows = 0;
   while (std::getline(csv, line)) ++rows;
   BOOST_TEST(rows == 4);  // header + 45, 90, 135 deg
+
+  // The report's sample crossing and winds are the study's own tasks written out (same keys:
+  // served from the store, not run again), and the page holds every figure of the paper's set.
+  const YAML::Node lock = YAML::LoadFile((s.dir / "small.lock").string());
+  auto key = [&](const std::string& task) {
+    const YAML::Node n = lock["tasks"][task]["key"];
+    BOOST_TEST_REQUIRE(n.IsDefined(), task << " is not in the lock file");
+    return n.as<std::string>();
+  };
+  BOOST_TEST(key("sample_crossing[speed_kmh=-64.4]") == key("crossing[beta_deg=45,record=0,speed_kmh=-64.4]"));
+  BOOST_TEST(key("sample_wind") == key("wind[beta_deg=45,record=0]"));
+  BOOST_TEST(key("sample_road") == key("road[record=0]"));
+  BOOST_TEST(key("wind135[record=1]") == key("wind[beta_deg=135,record=1]"));
+  const std::string page_key = key("page[speed_kmh=-64.4]");
+  std::ifstream page_file(s.dir / ".wvbi" / "objects" / page_key.substr(0, 2) / page_key / "output.html");
+  const std::string page((std::istreambuf_iterator<char>(page_file)), std::istreambuf_iterator<char>());
+  BOOST_TEST_MESSAGE("report page: " << page.size() << " bytes");
+  for (const char* id : {"fig-risk-beta", "fig-crossing-psi", "fig-crossing-ur", "fig-crossing-fy", "fig-crossing-fz",
+                         "fig-crossing-eta", "fig-deck-peak-lateral", "fig-deck-peak-vertical", "fig-wind-spectra",
+                         "fig-wind-coherence"})
+    BOOST_TEST(page.find(std::string("<figure id=\"") + id + "\">") != std::string::npos, id);
+  BOOST_TEST(page.find("Critical wind incidence angles found") != std::string::npos);
+  BOOST_TEST(page.find("<script") == std::string::npos);
 
   // A doctored baseline: one risk mean moved by 1 %, one figure the results do not have.
   std::vector<study::KeyFigure> figures = study::read_baseline(baseline.string());

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <set>
 
 #include "meshio/atomic_file.hpp"
 #include "workflows/pipeline/executor.hpp"
@@ -38,10 +39,13 @@ int regress_results(const RegressRequest& req, const StageRegistry& stages) {
   std::vector<study::KeyFigure> figures;
   std::vector<std::string> pending;
   std::vector<std::pair<std::string, fs::path>> aggregates;  // task id, output
+  // A task with the key of an earlier one is the same computation under another name (a sample
+  // of a sweep written out for a report): its figures are those of the first, not listed twice.
+  std::set<std::string> seen_keys;
   for (std::size_t i = 0; i < p.tasks.size(); ++i) {
     const Task& t = p.tasks[i];
     const std::string& kind = p.step_of(t).kind;
-    if (!study::has_key_figures(kind)) continue;
+    if (!study::has_key_figures(kind) || !seen_keys.insert(plan.tasks[i].key).second) continue;
     if (plan.tasks[i].runs()) {
       pending.push_back(t.id);
       continue;

@@ -3,10 +3,12 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 #include "modal/modal_basis.hpp"
+#include "wvbi/buffeting/buffeting_h5.hpp"
 #include "wvbi/road/road_h5.hpp"
 #include "wvbi/study/aggregate.hpp"
 #include "wvbi/vbi/vbi_h5.hpp"
@@ -82,6 +84,23 @@ std::vector<KeyFigure> road_figures(const std::string& path, const std::string& 
   return out;
 }
 
+// Paper Fig. 14: the largest peak |p| (lateral) and |h| (vertical) along the envelope nodes; a
+// quasi-static run has no peak, its static deflection instead.
+std::vector<KeyFigure> buffeting_figures(const std::string& path, const std::string& prefix) {
+  const buffeting::BuffetingResult r = buffeting::read_buffeting_file(path);
+  const bool dynamic = r.envelope.peak.size() > 0;
+  const Eigen::VectorXd& v = dynamic ? r.envelope.peak : r.static_deflection;
+  double p = 0, h = 0;
+  for (Eigen::Index i = 0; 3 * i + 1 < v.size(); ++i) {
+    p = std::max(p, std::abs(v[3 * i]));
+    h = std::max(h, std::abs(v[3 * i + 1]));
+  }
+  const std::string what = dynamic ? "peak" : "static";
+  return {count(prefix, "envelope_nodes", static_cast<double>(r.envelope_node_id.size())),
+          figure(prefix, what + "_p_max_m", p, "m", kLooseRel, 1e-9),
+          figure(prefix, what + "_h_max_m", h, "m", kLooseRel, 1e-9)};
+}
+
 std::vector<KeyFigure> vbi_figures(const std::string& path, const std::string& prefix) {
   const vbi::VbiOutput run = vbi::read_vbi_file(path);
   std::vector<KeyFigure> out;
@@ -130,7 +149,8 @@ std::vector<KeyFigure> aggregate_figures(const std::string& path, const std::str
 }  // namespace
 
 bool has_key_figures(const std::string& kind) {
-  return kind == "modal" || kind == "wind" || kind == "road" || kind == "vbi" || kind == "aggregate";
+  return kind == "modal" || kind == "wind" || kind == "road" || kind == "buffeting" || kind == "vbi" ||
+         kind == "aggregate";
 }
 
 std::vector<KeyFigure> key_figures(const std::string& kind, const std::string& output,
@@ -138,6 +158,7 @@ std::vector<KeyFigure> key_figures(const std::string& kind, const std::string& o
   if (kind == "modal") return modal_figures(output, prefix);
   if (kind == "wind") return wind_figures(output, prefix);
   if (kind == "road") return road_figures(output, prefix);
+  if (kind == "buffeting") return buffeting_figures(output, prefix);
   if (kind == "vbi") return vbi_figures(output, prefix);
   if (kind == "aggregate") return aggregate_figures(output, prefix);
   throw std::runtime_error("regress: no key figures are defined for kind '" + kind + "' (" + output + ")");
