@@ -89,9 +89,10 @@ steps:
     kind: aggregate
     runs: {from: crossing, over: [beta_deg, record]}
   # The report (docs/report.md). Its sample crossing (Fig. 15) and sample wind (Figs. 8, 12) are
-  # the study's record 0 at beta = 45 deg written out: the same parameters, hence the same task
-  # keys as crossing[beta_deg=45,record=0,...] and wind[beta_deg=45,record=0], served from the
-  # store without running again (every pipeline beside this file computes beta = 45 deg).
+  # the study's record 0 at beta = 45 deg written out (every pipeline beside this file computes
+  # beta = 45 deg): the sample wind and road have the task keys of wind[beta_deg=45,record=0] and
+  # road[record=0] and come from the store once those ran; the sample crossing's parameters name
+  # other steps, so it is one more (identical) crossing.
   sample_wind:
     kind: wind
     points: {from: bridge, set: WIND_POINTS}
@@ -108,7 +109,8 @@ steps:
     vehicles:
       - {vehicle: {from: truck}, lane: upwind, speed_kmh: $speed_kmh}
   # Fig. 14: the bridge without vehicle under every record at beta = 45, 90, 135 deg (the winds
-  # are the study's: same task keys as wind[beta_deg=...,record=...]).
+  # are the study's: same task keys as wind[beta_deg=...,record=...]; see docs/study.md for the
+  # engine computing such twins again within one run).
   wind45: {kind: wind, points: {from: bridge, set: WIND_POINTS}, beta_deg: 45, record: $record}
   wind90: {kind: wind, points: {from: bridge, set: WIND_POINTS}, beta_deg: 90, record: $record}
   wind135: {kind: wind, points: {from: bridge, set: WIND_POINTS}, beta_deg: 135, record: $record}

@@ -60,15 +60,16 @@ BOOST_AUTO_TEST_CASE(small_study_runs_and_matches_its_baseline,
   while (std::getline(csv, line)) ++rows;
   BOOST_TEST(rows == 4);  // header + 45, 90, 135 deg
 
-  // The report's sample crossing and winds are the study's own tasks written out (same keys:
-  // served from the store, not run again), and the page holds every figure of the paper's set.
+  // The report's sample wind and road and the Fig. 14 winds are the study's own tasks written
+  // out (same keys); the sample crossing names other steps in its parameters, so its key differs
+  // (its figures are in the baseline beside crossing[beta_deg=45,...]). The page holds every
+  // figure of the paper's set.
   const YAML::Node lock = YAML::LoadFile((s.dir / "small.lock").string());
   auto key = [&](const std::string& task) {
     const YAML::Node n = lock["tasks"][task]["key"];
     BOOST_TEST_REQUIRE(n.IsDefined(), task << " is not in the lock file");
     return n.as<std::string>();
   };
-  BOOST_TEST(key("sample_crossing[speed_kmh=-64.4]") == key("crossing[beta_deg=45,record=0,speed_kmh=-64.4]"));
   BOOST_TEST(key("sample_wind") == key("wind[beta_deg=45,record=0]"));
   BOOST_TEST(key("sample_road") == key("road[record=0]"));
   BOOST_TEST(key("wind135[record=1]") == key("wind[beta_deg=135,record=1]"));
