@@ -61,7 +61,7 @@ steps:
     dn_cpm: 1.0e-4
     dx_m: 0.01
     deck_x_m: [0, 100]
-    approach_m: [20, 20]
+    approach_m: [30, 30]          # the 20-m approach slabs plus the truck's 8-m wheelbase
     wheel_lines: {centre_y_m: 0.73, half_spacing_m: 1.1, correlation: isotropic}
   crossing:
     kind: vbi
