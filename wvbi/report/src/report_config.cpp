@@ -91,6 +91,8 @@ ReportConfig parse_report_config(const YAML::Node& params, const std::string& fi
   parse_ref(r, "modal", base_dir, c.modal);
   parse_refs(r, "buffeting", base_dir, c.buffeting);
   parse_refs(r, "extra_steps", base_dir, c.extra_steps);
+  (void)r.raw("vehicle");  // a known key even when absent: a misspelt one gets "did you mean"
+  (void)r.raw("spectra");
   if (r.has("vehicle")) {
     c.vehicle = r.string("vehicle");
     if (!c.vbi.given()) r.error("vehicle", "report: 'vehicle' names a vehicle of the vbi run, but no 'vbi' is given");

@@ -44,6 +44,7 @@ AggregateConfig parse_aggregate_config(const YAML::Node& params, const std::stri
                "aggregate.runs: expected {from: STEP, over: [beta_deg, record]} or a non-empty "
                "list of run.h5 files");
   }
+  (void)r.raw("vehicle");  // a known key even when absent: a misspelt one gets "did you mean"
   if (r.has("vehicle")) c.vehicle = r.string("vehicle");
   c.critical_fraction = r.number("critical_fraction", 0.9, config::Range{0, 1, true, false});
   r.finish();
