@@ -17,6 +17,7 @@ void add_modal_command(CLI::App&, CommandSet&);
 void add_vehicle_command(CLI::App&, CommandSet&);
 void add_vehicle_wind_command(CLI::App&, CommandSet&);
 void add_regress_command(CLI::App&, CommandSet&);
+void add_export_command(CLI::App&, CommandSet&);
 
 // Only subcommands that really work are listed.
 const std::vector<CommandAdder>& command_adders() {
@@ -36,6 +37,7 @@ const std::vector<CommandAdder>& command_adders() {
       add_vehicle_command,
       add_vehicle_wind_command,
       add_regress_command,
+      add_export_command,
   };
   return adders;
 }
