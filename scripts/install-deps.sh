@@ -5,7 +5,10 @@
 #                                      test tests/modal/test_ccx_crosscheck.cpp runs ccx; clang:
 #                                      the libFuzzer targets of tests/fuzz, scripts/fuzz-smoke.sh;
 #                                      chromium: tests/report/test_report_browser.cpp opens the
-#                                      report page in headless Chromium)
+#                                      report page in headless Chromium; python3-vtk9:
+#                                      test_export_cli reads the .vtu files back with VTK; octave:
+#                                      test_python_examples runs the Octave snippet of
+#                                      docs/formats.md -- about 75 s to install)
 #   scripts/install-deps.sh --cluster  also Slurm and munge (for the Slurm integration test)
 #   scripts/install-deps.sh --openfoam also OpenFOAM v1912, only to regenerate the aero test
 #                                      fixtures (tests/data/openfoam/make_fixtures.sh); no
@@ -20,6 +23,7 @@ packages=(
   clang
   openmpi-bin libopenmpi-dev gnuplot-nox
   calculix-ccx python3 python3-h5py python3-numpy python3-matplotlib chromium
+  python3-vtk9 octave
 )
 if [[ "${1:-}" == "--cluster" ]]; then
   packages+=(slurm-wlm munge)

@@ -18,3 +18,5 @@ wvbi_add_test(test_meshio_config LABELS unit SOURCES test_config_reader.cpp LIBS
 # Hostile YAML and input-file limits (issue 10): alias bombs, depth, lengths, duplicates, NUL,
 # tabs, FIFOs and devices, size caps, whole numbers beyond 2^53.
 wvbi_add_test(test_meshio_yaml_limits LABELS unit SOURCES test_yaml_limits.cpp LIBS meshio)
+# The VTK XML writer (issue 16); the read-back with VTK itself is test_export_cli.
+wvbi_add_test(test_meshio_vtu LABELS unit SOURCES test_vtu.cpp LIBS meshio)

@@ -32,3 +32,5 @@ wvbi_add_test(test_modal_ldlt_factor LABELS unit SOURCES test_ldlt_factor.cpp
   LIBS modal fmt::fmt)
 target_include_directories(test_modal_ldlt_factor PRIVATE "${PROJECT_SOURCE_DIR}/bench/modal"
   "${PROJECT_SOURCE_DIR}/modal/src")
+# The modal basis as VTK cells and as mode-shape CSV (issue 16).
+wvbi_add_test(test_modal_export LABELS unit SOURCES test_modal_export.cpp LIBS modal)

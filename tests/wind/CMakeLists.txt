@@ -5,3 +5,5 @@ wvbi_add_test(test_wind_statistics LABELS unit SOURCES test_wind_statistics.cpp 
 wvbi_add_test(test_wind_cli LABELS integration SOURCES test_wind_cli.cpp LIBS wvbi_wind)
 add_dependencies(test_wind_cli wvbi)
 wvbi_add_test(test_wind_welch LABELS unit SOURCES test_wind_welch.cpp LIBS wvbi_wind)
+# TurbSim .bts files and their mapping to the wind field (issue 16).
+wvbi_add_test(test_wind_turbsim_bts LABELS unit SOURCES test_turbsim_bts.cpp LIBS wvbi_wind)

@@ -26,7 +26,7 @@ wvbi_add_test(test_pipeline_example LABELS integration TIMEOUT 120
 target_compile_definitions(test_pipeline_example PRIVATE WVBI_TEST_DRIVER="")
 add_dependencies(test_pipeline_example wvbi)
 # The h5py examples of docs/formats.md (examples/python/) on real outputs.
-wvbi_add_test(test_python_examples LABELS integration SOURCES test_python_examples.cpp LIBS modal)
+wvbi_add_test(test_python_examples LABELS integration SOURCES test_python_examples.cpp LIBS workflows)
 add_dependencies(test_python_examples wvbi)
 # Every documented key of every stage kind changes the task key (issue 9): the docs' key tables
 # against tests/data/stage_params/<kind>/*.yaml.
@@ -34,3 +34,6 @@ wvbi_add_test(test_task_keys LABELS unit SOURCES test_task_keys.cpp LIBS workflo
 # Output paths and write faults of the stand-alone commands (issue 10).
 wvbi_add_test(test_output_paths LABELS integration SOURCES test_output_paths.cpp LIBS workflows)
 add_dependencies(test_output_paths wvbi)
+# `wvbi export` on real outputs of every stage; VTU read back with VTK (python3-vtk9) (issue 16).
+wvbi_add_test(test_export_cli LABELS integration SOURCES test_export_cli.cpp LIBS workflows)
+add_dependencies(test_export_cli wvbi)

@@ -83,8 +83,10 @@ double uniform_step(const std::vector<double>& v, const char* axis) {
 
 double BtsFile::quantisation_bound(int c) const {
   const auto k = static_cast<std::size_t>(c);
-  // Half an integer step, plus what the float32 offset's own rounding (relative 2^-24) adds.
-  return (0.5 + std::ldexp(std::abs(offset[k]), -24)) / slope[k];
+  // Half an integer step: write_bts rounds slope * v + offset with the float32 slope and offset it
+  // stores, so decoding with them loses only the rounding to an integer (plus double rounding,
+  // far below it, allowed for by the second term).
+  return (0.5 + std::ldexp(std::abs(offset[k]) + 32768.0, -40)) / slope[k];
 }
 
 BtsFile read_bts(const std::string& path) {

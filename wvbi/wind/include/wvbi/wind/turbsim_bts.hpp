@@ -35,8 +35,8 @@ struct BtsFile {
   std::array<double, 3> slope{1, 1, 1}, offset{0, 0, 0};
 
   Eigen::Index steps() const { return grid[0].cols(); }
-  // The largest decoding error of component c from the int16 quantisation (half a step, plus the
-  // float32 rounding of the offset): what a write-read round trip may change a value by.
+  // The largest change of a component-c value by a write_bts / read_bts round trip: half an int16
+  // step of this file's scaling, (max - min) / 131068 of the component's range.
   double quantisation_bound(int c) const;
 };
 
