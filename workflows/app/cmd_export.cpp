@@ -10,7 +10,7 @@
 
 #include "commands.hpp"
 #include "meshio/mode_set.hpp"
-#include "modal/h5io.hpp"
+#include "meshio/h5io.hpp"
 #include "modal/mode_set_export.hpp"
 #include "modal/modal_basis.hpp"
 #include "modal/vtu_export.hpp"
@@ -41,25 +41,24 @@ const char* kind_name(FileKind k) {
   return "?";
 }
 
-// The root attribute `schema` names the format (docs/formats.md); files written before every
-// format had one are told by the attributes and datasets only their writer puts there.
+// The root attribute `schema` names the format (docs/formats.md); each reader checks it again.
 FileKind detect_kind(const std::string& path) {
-  auto lock = h5::lock();
-  H5::H5File f = h5::open_file(path);
-  H5::Group root = f.openGroup("/");
   std::string schema;
-  if (h5::has_attr(root, "schema")) schema = h5::attr_string(root, "schema");
-  if (schema == "wvbi-modal-basis" || schema == "wvbi.modal_basis") return FileKind::modal;
-  if (schema == "wvbi-wind-field" || schema == "wvbi.wind_field") return FileKind::wind;
-  if (schema == "wvbi-buffeting") return FileKind::buffeting;
-  if (schema == "wvbi.vbi") return FileKind::vbi;
-  if (schema.empty()) {
-    if (h5::exists(root, "modes/shapes") && h5::exists(root, "nodes/xyz")) return FileKind::modal;
-    if (h5::exists(root, "u_tot") && h5::has_attr(root, "config_yaml")) return FileKind::wind;
+  {
+    auto lock = h5::lock();
+    H5::H5File f = h5::open_file(path);
+    H5::Group root = f.openGroup("/");
+    if (h5::has_attr(root, "schema")) schema = h5::attr_string(root, "schema");
   }
+  if (schema == modal::kModalBasisSchema.name) return FileKind::modal;
+  if (schema == wind::kWindFieldSchema.name) return FileKind::wind;
+  if (schema == buffeting::kBuffetingSchema.name) return FileKind::buffeting;
+  if (schema == vbi::kVbiSchema.name) return FileKind::vbi;
   throw std::runtime_error(fmt::format(
-      "'{}': {} — wvbi export reads a modal basis, a wind field, a buffeting response or a vbi "
-      "run", path, schema.empty() ? "no schema attribute" : "schema '" + schema + "'"));
+      "'{}': {}: wvbi export reads a modal basis ({}), a wind field ({}), a buffeting response "
+      "({}) or a vbi run ({})", path, schema.empty() ? "no schema attribute" : "schema '" + schema + "'",
+      modal::kModalBasisSchema.name, wind::kWindFieldSchema.name, buffeting::kBuffetingSchema.name,
+      vbi::kVbiSchema.name));
 }
 
 void refuse(bool given, const char* option, FileKind k, const char* what) {

@@ -77,7 +77,7 @@ class BuffetingStage final : public Stage {
   void run(const ParsedParams& params, const StageContext& ctx) const override {
     const auto& c = std::any_cast<const buffeting::BuffetingConfig&>(params.config);
     const modal::ModalBasis basis = modal::read_modal_basis(resolve_input(c.modes, ctx, "buffeting", "modes").string());
-    const wind::WindFile wind = wind::read_wind_file(resolve_input(c.wind, ctx, "buffeting", "wind").string());
+    const wind::WindFile wind = wind::read_wind_input(resolve_input(c.wind, ctx, "buffeting", "wind").string(), c.bts);
     std::vector<aero::DeckCoefficients> coeff;
     if (c.coefficients) {
       coeff.push_back(*c.coefficients);

@@ -8,6 +8,7 @@
 #include "meshio/config_reader.hpp"
 #include "meshio/input_ref.hpp"
 #include "wvbi/aero/aero_config.hpp"
+#include "wvbi/wind/wind_input.hpp"
 
 namespace wvbi::buffeting {
 
@@ -19,6 +20,7 @@ BuffetingConfig parse_buffeting_config(const YAML::Node& node, const std::string
   ConfigReader r(node, file, diag, "buffeting");
   config::parse_input_ref(r, "modes", base_dir, c.modes, true);
   config::parse_input_ref(r, "wind", base_dir, c.wind, true);
+  c.bts = wind::parse_bts_placement(r);
   const bool has_aero = r.has("aero"), has_coeff = r.has("coefficients");
   if (has_aero && has_coeff)
     r.error("coefficients", "give either aero: {from: ...} or coefficients: {...}, not both");
@@ -93,6 +95,7 @@ YAML::Node canonical_yaml(const BuffetingConfig& c) {
   YAML::Node n(YAML::NodeType::Map);
   n["modes"] = config::input_ref_yaml(c.modes);
   n["wind"] = config::input_ref_yaml(c.wind);
+  if (c.bts) n["bts"] = wind::bts_placement_yaml(*c.bts);
   if (c.aero.given()) n["aero"] = config::input_ref_yaml(c.aero);
   if (c.coefficients) {
     n["coefficients"] = aero::constant_coefficients_yaml(*c.coefficients);

@@ -10,6 +10,7 @@
 #include "meshio/input_ref.hpp"
 #include "wvbi/aero/aero_config.hpp"
 #include "wvbi/buffeting/buffeting_config.hpp"  // parse_modal_damping
+#include "wvbi/wind/wind_input.hpp"
 
 namespace wvbi::vbi {
 
@@ -27,6 +28,7 @@ VbiConfig parse_vbi_config(const YAML::Node& node, const std::string& file, cons
   ConfigReader r(node, file, diag, "vbi");
   config::parse_input_ref(r, "modes", base_dir, c.modes, true);
   config::parse_input_ref(r, "wind", base_dir, c.wind, false);
+  c.bts = wind::parse_bts_placement(r);
   c.deck_wind = r.boolean("deck_wind", true);
   c.vehicle_wind = r.boolean("vehicle_wind", true);
   const bool has_aero = r.has("aero"), has_coeff = r.has("coefficients");
@@ -104,6 +106,7 @@ YAML::Node canonical_yaml(const VbiConfig& c) {
   YAML::Node n(YAML::NodeType::Map);
   n["modes"] = config::input_ref_yaml(c.modes);
   if (c.wind.given()) n["wind"] = config::input_ref_yaml(c.wind);
+  if (c.bts) n["bts"] = wind::bts_placement_yaml(*c.bts);
   if (c.aero.given()) n["aero"] = config::input_ref_yaml(c.aero);
   if (c.coefficients) {
     n["coefficients"] = aero::constant_coefficients_yaml(*c.coefficients);

@@ -12,6 +12,7 @@
 #include "modal/modal_basis.hpp"
 #include "wvbi/aero/aero_file.hpp"
 #include "wvbi/buffeting/deck_wind_loads.hpp"
+#include "wvbi/wind/wind_input.hpp"
 #include "wvbi/road/road_h5.hpp"
 #include "wvbi/vbi/coupled_solver.hpp"
 #include "wvbi/vehicle/vehicle_h5.hpp"
@@ -113,7 +114,7 @@ VbiOutput run_vbi(const VbiConfig& c, const VbiFiles& files) {
   buffeting::ModalWindLoads deck_loads;
   std::vector<vehicle::VehicleWindLoads> vwind;
   if (!files.wind.empty()) {
-    wf = wind::read_wind_file(files.wind.string());
+    wf = wind::read_wind_input(files.wind.string(), c.bts);
     out.wind_beta_deg = wf.config.beta_deg;
     out.wind_record = wf.config.record;
     if (wf.t.size() < 2) throw std::invalid_argument("vbi: the wind file has fewer than 2 samples");

@@ -18,6 +18,7 @@
 #include "wvbi/aero/deck_coefficients.hpp"
 #include "wvbi/buffeting/deck_wind_loads.hpp"
 #include "meshio/input_ref.hpp"
+#include "wvbi/wind/turbsim_bts.hpp"
 
 namespace wvbi::buffeting {
 
@@ -26,6 +27,8 @@ using InputRef = config::InputRef;  // meshio/input_ref.hpp
 
 struct BuffetingConfig {
   InputRef modes, wind, aero;  // aero.from empty: constant `coefficients` given inline
+  // Where a TurbSim .bts `wind` file lies on the deck (`bts:` block; docs/interop.md).
+  std::optional<wind::BtsPlacement> bts;
   std::optional<aero::DeckCoefficients> coefficients;
   std::string deck_set;        // node set of the modal basis the wind acts on
   std::vector<double> damping_ratio{0.01};  // one value, or one per mode

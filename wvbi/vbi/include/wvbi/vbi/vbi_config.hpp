@@ -13,6 +13,7 @@
 #include "meshio/diagnostics.hpp"
 #include "wvbi/aero/deck_coefficients.hpp"
 #include "meshio/input_ref.hpp"
+#include "wvbi/wind/turbsim_bts.hpp"
 
 namespace wvbi::vbi {
 
@@ -35,6 +36,8 @@ struct VehicleConfig {
 
 struct VbiConfig {
   InputRef modes, wind, aero;
+  // Where a TurbSim .bts `wind` file lies on the deck (`bts:` block; docs/interop.md).
+  std::optional<wind::BtsPlacement> bts;
   std::optional<aero::DeckCoefficients> coefficients;
   std::string deck_set;          // the deck wind's node line (required with wind)
   bool deck_wind = true;         // deck wind forces of `buffeting` (Eq. 18-20) on the bridge
