@@ -20,7 +20,9 @@ void parse_input_ref(ConfigReader& top, const std::string& key,
   r.finish();
   if (ref.from.empty()) return;
   const std::filesystem::path candidate = base_dir / ref.from;
-  const bool looks_like_file = candidate.extension() == ".h5" || candidate.extension() == ".hdf5";
+  // .bts: a TurbSim wind file (docs/interop.md), read by the consumers of wind fields.
+  const bool looks_like_file = candidate.extension() == ".h5" || candidate.extension() == ".hdf5" ||
+                               candidate.extension() == ".bts";
   if (std::filesystem::is_regular_file(candidate))
     ref.file = candidate;
   else if (looks_like_file)

@@ -16,6 +16,7 @@
 #include "wvbi/buffeting/buffeting_h5.hpp"
 #include "wvbi/buffeting/buffeting_run.hpp"
 #include "wvbi/wind/wind_h5.hpp"
+#include "wvbi/wind/wind_input.hpp"
 
 namespace wvbi::workflows {
 

@@ -21,6 +21,7 @@ BuffetingConfig parse_buffeting_config(const YAML::Node& node, const std::string
   config::parse_input_ref(r, "modes", base_dir, c.modes, true);
   config::parse_input_ref(r, "wind", base_dir, c.wind, true);
   c.bts = wind::parse_bts_placement(r);
+  wind::check_bts_placement(r, c.wind, c.bts);
   const bool has_aero = r.has("aero"), has_coeff = r.has("coefficients");
   if (has_aero && has_coeff)
     r.error("coefficients", "give either aero: {from: ...} or coefficients: {...}, not both");

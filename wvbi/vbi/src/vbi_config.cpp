@@ -29,6 +29,7 @@ VbiConfig parse_vbi_config(const YAML::Node& node, const std::string& file, cons
   config::parse_input_ref(r, "modes", base_dir, c.modes, true);
   config::parse_input_ref(r, "wind", base_dir, c.wind, false);
   c.bts = wind::parse_bts_placement(r);
+  wind::check_bts_placement(r, c.wind, c.bts);
   c.deck_wind = r.boolean("deck_wind", true);
   c.vehicle_wind = r.boolean("vehicle_wind", true);
   const bool has_aero = r.has("aero"), has_coeff = r.has("coefficients");

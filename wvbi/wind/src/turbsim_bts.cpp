@@ -11,6 +11,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <utility>
 #include <stdexcept>
 
 #include "meshio/atomic_file.hpp"
@@ -269,10 +270,31 @@ BtsFile wind_to_bts(const WindFile& w, const std::string& description) {
   return b;
 }
 
+namespace {
+
+// The grid rows [first, first + count) that bts_to_wind maps: all, or the one nearest to z_m.
+std::pair<int, int> mapped_rows(const BtsFile& b, const BtsPlacement& pl, const std::string& source) {
+  if (!pl.z_m) return {0, b.nz};
+  const double dz = b.dz_m > 0 ? b.dz_m : b.dy_m;  // one row: its spacing is unused
+  const double z_bottom = b.z_bottom_m + pl.z_offset_m;
+  const double at = std::round((*pl.z_m - z_bottom) / dz);
+  const int row = static_cast<int>(std::clamp(at, 0.0, static_cast<double>(b.nz - 1)));
+  const double z_row = z_bottom + row * dz;
+  if (!(std::abs(*pl.z_m - z_row) <= 0.5 * dz * (1 + 1e-9)))
+    throw std::invalid_argument(fmt::format(
+        "'{}': bts.z_m = {:g} m is outside the grid's {} row(s) at z = {:g} ... {:g} m (Z_t + "
+        "z_offset_m, every {:g} m)", source, *pl.z_m, b.nz, z_bottom,
+        z_bottom + (b.nz - 1) * dz, dz));
+  return {row, 1};
+}
+
+}  // namespace
+
 WindFile bts_to_wind(const BtsFile& b, const BtsPlacement& pl, const std::string& source) {
   WindFile w;
   const Eigen::Index steps = b.steps();
-  const auto n = static_cast<Eigen::Index>(b.ny) * b.nz;
+  const auto [first_row, rows] = mapped_rows(b, pl, source);
+  const auto n = static_cast<Eigen::Index>(b.ny) * rows;
   w.t = Eigen::VectorXd::LinSpaced(steps, 0.0, static_cast<double>(steps - 1) * b.dt_s);
   w.x.resize(n);
   w.z.resize(n);
@@ -285,7 +307,7 @@ WindFile bts_to_wind(const BtsFile& b, const BtsPlacement& pl, const std::string
   Eigen::Index j = 0;
   Eigen::VectorXd mean_uy(n), mean_ux(n);
   for (int iy = b.ny - 1; iy >= 0; --iy)
-    for (int iz = 0; iz < b.nz; ++iz, ++j) {
+    for (int iz = first_row; iz < first_row + rows; ++iz, ++j) {
       const Eigen::Index row = static_cast<Eigen::Index>(iz) * b.ny + iy;
       const double y_t = (static_cast<double>(iy) - 0.5 * static_cast<double>(b.ny - 1)) * b.dy_m;
       w.x(j) = pl.x_center_m - y_t;

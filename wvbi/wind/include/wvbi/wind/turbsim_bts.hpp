@@ -56,10 +56,15 @@ struct BtsPlacement {
   double x_center_m = 0;           // SP x of the grid's lateral centre (Y_t = 0)
   std::optional<double> beta_deg;  // β; absent: from the record's mean flow, atan2(ū_y, ū_x)
   double z_offset_m = 0;           // added to the file's heights (z = Z_t + z_offset_m)
+  // Height (z, after z_offset_m) of the deck wind line: only the grid row nearest to it is
+  // mapped, since buffeting and vbi take one line of points along the deck. Absent: every row.
+  std::optional<double> z_m;
 };
 // The .bts as wvbi's wind field: points sorted by x (then z), t from 0, U = the record's mean
 // horizontal speed at each point, lag_s = 0 (a frozen-plane field carries its own lags).
-// `source` names the file in messages and in the field's configuration.
+// With placement.z_m, the one row nearest to it; std::invalid_argument if z_m lies more than
+// half a row spacing outside the grid. `source` names the file in messages and in the field's
+// configuration.
 WindFile bts_to_wind(const BtsFile& bts, const BtsPlacement& placement, const std::string& source);
 
 // True if the file starts like a .bts (id 7 or 8 and a size that fits its header).
