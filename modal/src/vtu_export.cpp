@@ -22,19 +22,25 @@ std::vector<std::int64_t> set_members(const ModalBasis& b, const std::string& na
 
 }  // namespace
 
-MeshGrid mesh_grid(const ModalBasis& b, const std::string& node_set) {
+MeshGrid mesh_grid(const ModalBasis& b, const std::string& node_set,
+                   const std::vector<std::int64_t>& node_ids) {
+  if (!node_set.empty() && !node_ids.empty())
+    throw std::invalid_argument("give a node set or a list of nodes, not both");
   MeshGrid m;
   std::unordered_map<std::int64_t, Eigen::Index> row_of;
   for (std::size_t i = 0; i < b.node_ids.size(); ++i)
     row_of[b.node_ids[i]] = static_cast<Eigen::Index>(i);
-  if (node_set.empty()) {
+  if (node_set.empty() && node_ids.empty()) {
     for (std::size_t i = 0; i < b.node_ids.size(); ++i) m.rows.push_back(static_cast<Eigen::Index>(i));
   } else {
-    for (std::int64_t id : set_members(b, node_set)) {
+    const std::string what = node_set.empty() ? "the node list" : "node set '" + node_set + "'";
+    std::unordered_map<std::int64_t, char> seen;
+    for (std::int64_t id : node_set.empty() ? node_ids : set_members(b, node_set)) {
       const auto it = row_of.find(id);
       if (it == row_of.end())
         throw std::invalid_argument(
-            fmt::format("node set '{}' names node {}, which the modal basis has not", node_set, id));
+            fmt::format("{} names node {}, which the modal basis has not", what, id));
+      if (seen[id]++) continue;  // a node listed twice is one point
       m.rows.push_back(it->second);
     }
   }
@@ -92,7 +98,7 @@ std::vector<std::filesystem::path> export_modes_vtu(const ModalBasis& b,
   const std::size_t m = b.num_modes_stored();
   if (m == 0) throw std::invalid_argument("the modal basis holds no mode to export");
   std::filesystem::create_directories(dir);
-  const MeshGrid base = mesh_grid(b, o.node_set);
+  const MeshGrid base = mesh_grid(b, o.node_set, o.node_ids);
   std::vector<std::filesystem::path> written;
 
   vtk::Array freq{"frequency_hz", 1, {b.frequency_hz.data(), b.frequency_hz.data() + m}, {}};
@@ -143,7 +149,7 @@ std::vector<std::filesystem::path> export_modal_history_vtu(
   if (t.size() == 0) throw std::invalid_argument("the response holds no time step to export");
   if (o.stride == 0) throw std::invalid_argument("the step stride must be at least 1");
   std::filesystem::create_directories(dir);
-  const MeshGrid base = mesh_grid(b, o.node_set);
+  const MeshGrid base = mesh_grid(b, o.node_set, o.node_ids);
   const auto stride = static_cast<Eigen::Index>(o.stride);
   const std::size_t files = static_cast<std::size_t>((t.size() - 1) / stride + 1);
   std::vector<std::filesystem::path> written;

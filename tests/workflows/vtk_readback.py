@@ -2,7 +2,7 @@
 """Reads the .vtu/.pvd files of `wvbi export --vtu` back with VTK's own XML reader
 (vtkXMLUnstructuredGridReader, Debian python3-vtk9) and compares every number with the HDF5
 file they came from, read with h5py (no wvbi code). Prints `files N` and `max_abs_error E`
-(`max_rel_error` for histories); exits 1 on a mismatch or a reader error.
+(`max_rel_error` and `points`, of the last file, for histories); exits 1 on a mismatch or a reader error.
 
   vtk_readback.py modes MODES.h5 DIR                  DIR/modes.vtu (+ modes.pvd)
   vtk_readback.py buffeting RESPONSE.h5 MODES.h5 DIR  DIR/response.pvd
@@ -131,6 +131,7 @@ def history(kind, h5, modes_h5, d):
                 for c, series in mon[int(n)].items():
                     mon_err = max(mon_err, abs(du[p, c] - series[k]))
     print(f"files {len(entries)}")
+    print(f"points {g.GetNumberOfPoints()}")
     print(f"max_rel_error {worst / scale if scale > 0 else worst:.3e}")
     if mon:
         print(f"monitor_rel_error {mon_err / scale if scale > 0 else mon_err:.3e}")

@@ -25,7 +25,7 @@ namespace {
 
 struct ExportOptions {
   std::string file, vtu_dir, bts, csv, modes, node_set;
-  bool pvd = false, binary = false;
+  bool pvd = false, binary = false, monitored = false;
   std::size_t every = 1;
 };
 
@@ -70,6 +70,7 @@ modal::VtuExportOptions vtu_options(const ExportOptions& o) {
   modal::VtuExportOptions v;
   v.encoding = o.binary ? vtk::Encoding::appended_raw : vtk::Encoding::ascii;
   v.node_set = o.node_set;
+  v.monitored = o.monitored;
   v.pvd = o.pvd;
   v.stride = o.every;
   return v;
@@ -95,11 +96,14 @@ int run_export(const ExportOptions& o) {
   if (o.vtu_dir.empty() && o.bts.empty() && o.csv.empty())
     throw std::runtime_error("nothing to export: give --vtu DIR, --bts FILE or --csv FILE");
   if (o.every == 0) throw std::runtime_error("--every must be at least 1");
+  if (o.monitored && !o.node_set.empty())
+    throw std::runtime_error("give --set NAME or --monitored, not both");
   const FileKind kind = detect_kind(o.file);
   switch (kind) {
     case FileKind::modal: {
       refuse(!o.bts.empty(), "--bts", kind, "a .bts file holds a wind field");
       refuse(!o.modes.empty(), "--modes", kind, "the file is the modal basis");
+      refuse(o.monitored, "--monitored", kind, "a modal basis monitors no node: use --set NAME");
       const modal::ModalBasis basis = modal::read_modal_basis(o.file);
       if (!o.vtu_dir.empty()) report(modal::export_modes_vtu(basis, o.vtu_dir, vtu_options(o)));
       if (!o.csv.empty()) {
@@ -111,6 +115,7 @@ int run_export(const ExportOptions& o) {
     }
     case FileKind::wind: {
       refuse(!o.vtu_dir.empty(), "--vtu", kind, "export a response or a modal basis");
+      refuse(o.monitored, "--monitored", kind, "it applies to --vtu of a response");
       refuse(!o.csv.empty(), "--csv", kind, "the CSV layout is that of mode shapes");
       const wind::WindFile w = wind::read_wind_file(o.file);
       const double x_center = 0.5 * (w.x.minCoeff() + w.x.maxCoeff());
@@ -156,7 +161,8 @@ void add_export_command(CLI::App& app, CommandSet& set) {
       "  wind field:   --bts FILE (TurbSim full-field binary; the points must be a rectangular\n"
       "                x-z grid with even spacings)\n"
       "  buffeting response, vbi run: --vtu DIR --modes MODES.h5 (a .pvd time series of the\n"
-      "                displacement u = sum phi_i q_i(t) at every node, or of --set NAME)\n"
+      "                displacement u = sum phi_i q_i(t) at every node, of --set NAME, or of\n"
+      "                the run's monitored nodes with --monitored)\n"
       "Examples:\n"
       "  wvbi export modes.h5 --vtu paraview --pvd      # then open paraview/modes.pvd\n"
       "  wvbi export wind.h5 --bts wind.bts\n"
@@ -166,6 +172,7 @@ void add_export_command(CLI::App& app, CommandSet& set) {
   cmd->add_flag("--pvd", opts->pvd, "Modes: also one .vtu per mode and modes.pvd (step = mode)");
   cmd->add_flag("--binary", opts->binary, "VTU data appended raw binary instead of ASCII");
   cmd->add_option("--set", opts->node_set, "Export only this node set (and its elements)");
+  cmd->add_flag("--monitored", opts->monitored, "Histories: only the run's monitored nodes");
   cmd->add_option("--every", opts->every, "Histories: every N-th time step (default 1)");
   cmd->add_option("--modes", opts->modes, "Modal basis the response was computed with")
       ->check(CLI::ExistingFile);

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -20,6 +21,10 @@ struct VtuExportOptions {
   // Node set to export (e.g. "DECK"): its nodes, and the elements with every node in it.
   // Empty: every node and element of the model.
   std::string node_set;
+  // Or these nodes, in this order (e.g. a response's monitored nodes): exclusive with node_set.
+  std::vector<std::int64_t> node_ids;
+  // Histories: export the response's monitored nodes (the response areas fill node_ids).
+  bool monitored = false;
   bool pvd = false;         // modes: also one file per mode and modes.pvd (a "time" per mode)
   std::size_t stride = 1;   // histories: every stride-th step
 };
@@ -31,8 +36,10 @@ struct MeshGrid {
   vtk::Grid grid;
   std::vector<Eigen::Index> rows;  // basis node row of each point
 };
-// Throws std::invalid_argument for an unknown node set (listing the known ones).
-MeshGrid mesh_grid(const ModalBasis& basis, const std::string& node_set);
+// `node_ids` non-empty: those nodes instead of a set. Throws std::invalid_argument for an
+// unknown node set (listing the known ones) or node.
+MeshGrid mesh_grid(const ModalBasis& basis, const std::string& node_set,
+                   const std::vector<std::int64_t>& node_ids = {});
 
 // Point arrays `displacement` (UX UY UZ) and `rotation` (RX RY RZ) of the 6n-vector `u`
 // (basis node order, 6 per node) at the mesh's points.

@@ -28,7 +28,13 @@ std::vector<std::filesystem::path> export_response_vtu(const BuffetingResult& r,
           "mode {} of the response is at {:.9g} Hz, of the modal basis at {:.9g} Hz: give the "
           "modes file the buffeting run used", i + 1, a, b));
   }
-  return modal::export_modal_history_vtu(basis, r.modal.q, r.t, dir, "response", options,
+  modal::VtuExportOptions o = options;
+  if (o.monitored) {
+    if (r.monitor.node_id.empty())
+      throw std::invalid_argument("the buffeting response monitors no node (monitor: {nodes: [...]})");
+    o.node_ids = r.monitor.node_id;
+  }
+  return modal::export_modal_history_vtu(basis, r.modal.q, r.t, dir, "response", o,
                                          {{"beta_deg", 1, {r.beta_deg}, {}}});
 }
 

@@ -17,7 +17,13 @@ std::vector<std::filesystem::path> export_run_vtu(const VbiOutput& out,
         "file the run used", run.q_b.cols(), basis.num_modes_stored()));
   // The file holds q as steps x m; the exporter wants m x steps.
   const Eigen::MatrixXd q = run.q_b.transpose();
-  return modal::export_modal_history_vtu(basis, q, run.t_s, dir, "bridge", options,
+  modal::VtuExportOptions o = options;
+  if (o.monitored) {
+    if (out.monitor_node_ids.empty())
+      throw std::invalid_argument("the vbi run monitors no bridge node (monitor_nodes: [...])");
+    o.node_ids = out.monitor_node_ids;
+  }
+  return modal::export_modal_history_vtu(basis, q, run.t_s, dir, "bridge", o,
                                          {{"dt_s", 1, {run.dt_s}, {}}});
 }
 
