@@ -13,6 +13,9 @@
 #   scripts/install-deps.sh --openfoam also OpenFOAM v1912, only to regenerate the aero test
 #                                      fixtures (tests/data/openfoam/make_fixtures.sh); no
 #                                      test or build needs it
+#   scripts/install-deps.sh --turbsim  also gfortran and LAPACK, to build TurbSim from the
+#                                      OpenFAST sources (scripts/build-turbsim.sh) for the
+#                                      fresh-run case of tests/wind/test_turbsim_files.cpp
 set -euo pipefail
 
 packages=(
@@ -27,6 +30,9 @@ packages=(
 )
 if [[ "${1:-}" == "--cluster" ]]; then
   packages+=(slurm-wlm munge)
+fi
+if [[ "${1:-}" == "--turbsim" ]]; then
+  packages+=(gfortran liblapack-dev)
 fi
 if [[ "${1:-}" == "--openfoam" ]]; then
   packages+=(openfoam)

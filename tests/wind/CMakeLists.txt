@@ -7,3 +7,5 @@ add_dependencies(test_wind_cli wvbi)
 wvbi_add_test(test_wind_welch LABELS unit SOURCES test_wind_welch.cpp LIBS wvbi_wind)
 # TurbSim .bts files and their mapping to the wind field (issue 16).
 wvbi_add_test(test_wind_turbsim_bts LABELS unit SOURCES test_turbsim_bts.cpp LIBS wvbi_wind)
+# Files written by TurbSim itself against TurbSim's own summary (issue 16).
+wvbi_add_test(test_wind_turbsim_files LABELS unit SOURCES test_turbsim_files.cpp LIBS wvbi_wind)
