@@ -17,6 +17,7 @@
 #include "meshio/mode_set.hpp"
 #include "modal/modal_basis.hpp"
 #include "run_command.hpp"
+#include "wvbi/buffeting/buffeting_h5.hpp"
 #include "wvbi/wind/turbsim_bts.hpp"
 #include "wvbi/wind/wind_h5.hpp"
 
@@ -120,6 +121,24 @@ BOOST_AUTO_TEST_CASE(buffeting_history_read_back_by_vtk, *boost::unit_test::prec
   BOOST_TEST(v.at("monitor_rel_error") <= 1e-12);
 }
 
+// --monitored: the series at the run's monitored nodes only (buffeting: monitor: {nodes: [21]}).
+BOOST_AUTO_TEST_CASE(monitored_nodes_history_read_back_by_vtk, *boost::unit_test::precondition(needs_vtk())) {
+  const Outputs& o = outputs();
+  const fs::path dir = o.dir / "response_monitored";
+  auto e = test::run_wvbi("export " + o.file.at("response").string() + " --vtu " + dir.string() +
+                          " --modes " + o.file.at("bridge").string() + " --monitored --every 100");
+  BOOST_REQUIRE_MESSAGE(e.status == 0, e.out);
+  const auto v = readback("buffeting " + o.file.at("response").string() + " " +
+                          o.file.at("bridge").string() + " " + dir.string());
+  BOOST_TEST(v.at("points") == 1.0);
+  BOOST_TEST(v.at("max_rel_error") <= 1e-12);
+  BOOST_TEST(v.at("monitor_rel_error") <= 1e-12);
+  e = test::run_wvbi("export " + o.file.at("response").string() + " --vtu " + dir.string() +
+                     " --modes " + o.file.at("bridge").string() + " --monitored --set DECK");
+  BOOST_TEST(e.status != 0);
+  BOOST_TEST(e.out.find("not both") != std::string::npos, e.out);
+}
+
 BOOST_AUTO_TEST_CASE(vbi_history_read_back_by_vtk, *boost::unit_test::precondition(needs_vtk())) {
   const Outputs& o = outputs();
   const fs::path dir = o.dir / "crossing";
@@ -176,6 +195,94 @@ BOOST_AUTO_TEST_CASE(wind_bts_round_trip_within_quantisation) {
   BOOST_TEST_MESSAGE("beta: " << w.config.beta_deg << " deg written, " << r.config.beta_deg
                               << " deg from the record's mean flow");
   BOOST_TEST(std::abs(r.config.beta_deg - w.config.beta_deg) < 2.0);
+}
+
+// The exported .bts drives `wvbi buffeting` in place of the wind.h5 it came from: the same
+// response up to the int16 quantisation and the mean speed (the .bts reader takes U as the
+// record's mean, wind.h5 stores the target profile).
+BOOST_AUTO_TEST_CASE(bts_drives_buffeting_like_its_wind_h5) {
+  const Outputs& o = outputs();
+  const fs::path bts = o.dir / "drive.bts";
+  auto e = test::run_wvbi("export " + o.file.at("wind").string() + " --bts " + bts.string());
+  BOOST_REQUIRE_MESSAGE(e.status == 0, e.out);
+  const wind::WindFile w = wind::read_wind_file(o.file.at("wind").string());
+  const std::string common =
+      "modes: {from: " + o.file.at("bridge").string() + "}\n"
+      "coefficients: {B_m: 12, D_m: 2.2, CD: 1.1, CL: -0.25, CM: 0.04, dCD_per_rad: 0.3, dCL_per_rad: 4.5, dCM_per_rad: 1.1}\n"
+      "deck_set: DECK\ndamping_ratio: 0.01\nramp_s: 5\nmonitor: {nodes: [21]}\n";
+  std::ofstream(o.dir / "b_h5.yaml") << common << "wind: {from: " << o.file.at("wind").string() << "}\n";
+  std::ofstream(o.dir / "b_bts.yaml") << common << "wind: {from: " << bts.string() << "}\n"
+                                      << "bts: {x_center_m: " << 0.5 * (w.x.minCoeff() + w.x.maxCoeff())
+                                      << ", beta_deg: " << w.config.beta_deg << "}\n";
+  e = test::run_wvbi("buffeting " + (o.dir / "b_h5.yaml").string() + " -q -o " + (o.dir / "b_h5.h5").string());
+  BOOST_REQUIRE_MESSAGE(e.status == 0, e.out);
+  e = test::run_wvbi("buffeting " + (o.dir / "b_bts.yaml").string() + " -q -o " + (o.dir / "b_bts.h5").string());
+  BOOST_REQUIRE_MESSAGE(e.status == 0, e.out);
+  const auto a = buffeting::read_buffeting_file((o.dir / "b_h5.h5").string());
+  const auto b = buffeting::read_buffeting_file((o.dir / "b_bts.h5").string());
+  BOOST_REQUIRE(a.monitor.displacement.cols() == b.monitor.displacement.cols());
+  for (int d = 0; d < 3; ++d) {
+    const Eigen::VectorXd x = a.monitor.displacement.row(d), y = b.monitor.displacement.row(d);
+    const double sx = std::sqrt((x.array() - x.mean()).square().mean());
+    const double sy = std::sqrt((y.array() - y.mean()).square().mean());
+    const double diff = (x - y).cwiseAbs().maxCoeff() / x.cwiseAbs().maxCoeff();
+    BOOST_TEST_MESSAGE("monitor " << (d == 0 ? "p" : d == 1 ? "h" : "alpha") << ": std " << sx << " (wind.h5) vs " << sy
+                                  << " (.bts), max |difference| / max |x| = " << diff);
+    BOOST_TEST(std::abs(sy / sx - 1) < 0.02);
+    BOOST_TEST(diff < 0.1);
+  }
+  // Without its placement a .bts is refused, saying what to add.
+  std::ofstream(o.dir / "b_bad.yaml") << common << "wind: {from: " << bts.string() << "}\n";
+  e = test::run_wvbi("buffeting " + (o.dir / "b_bad.yaml").string() + " -q -o " + (o.dir / "b_bad.h5").string());
+  BOOST_TEST(e.status == 1);
+  BOOST_TEST(e.out.find("bts: {x_center_m") != std::string::npos, e.out);
+}
+
+// A file written by TurbSim itself (tests/data/turbsim/deck_line.bts: 11 x 3 grid, 100 m wide,
+// 60 s) drives buffeting and vbi on the 100-m test deck: its hub-height row is the deck line.
+BOOST_AUTO_TEST_CASE(turbsim_file_drives_buffeting_and_vbi) {
+  const Outputs& o = outputs();
+  const fs::path bts = src / "tests/data/turbsim/deck_line.bts";
+  const std::string modes = o.file.at("bridge").string();
+  std::ofstream(o.dir / "ts_buffeting.yaml")
+      << "modes: {from: " << modes << "}\nwind: {from: " << bts.string() << "}\n"
+      << "bts: {x_center_m: 50}\n"
+      << "coefficients: {B_m: 12, D_m: 2.2, CD: 1.1, CL: -0.25, CM: 0.04, dCD_per_rad: 0.3, dCL_per_rad: 4.5, dCM_per_rad: 1.1}\n"
+      << "deck_set: DECK\ndamping_ratio: 0.01\nramp_s: 5\nmonitor: {nodes: [21]}\n";
+  auto e = test::run_wvbi("buffeting " + (o.dir / "ts_buffeting.yaml").string() + " -o " +
+                          (o.dir / "ts_buffeting.h5").string());
+  BOOST_TEST_MESSAGE(e.out);
+  BOOST_REQUIRE_MESSAGE(e.status == 0, e.out);
+  BOOST_TEST(e.out.find("deck wind line: 11 points at z = 20 m") != std::string::npos, e.out);
+  const auto r = buffeting::read_buffeting_file((o.dir / "ts_buffeting.h5").string());
+  BOOST_TEST(std::abs(r.beta_deg - 90.0) < 1.0);
+  BOOST_TEST(r.t.size() == 600);  // the TurbSim record: 60 s of 0.1 s
+  for (int d = 0; d < 2; ++d) {
+    const Eigen::VectorXd x = r.monitor.displacement.row(d);
+    const double sd = std::sqrt((x.array() - x.mean()).square().mean());
+    BOOST_TEST_MESSAGE("TurbSim wind, monitor node 21: std of " << (d == 0 ? "p" : "h") << " = " << sd << " m");
+    BOOST_TEST(x.allFinite());
+    BOOST_TEST(sd > 0.0);
+  }
+  std::ofstream(o.dir / "ts_vbi.yaml")
+      << "modes: {from: " << modes << "}\nwind: {from: " << bts.string() << "}\n"
+      << "bts: {x_center_m: 50, z_m: 20}\n"
+      << "coefficients: {B_m: 12, D_m: 2.2, CD: 1.2, CL: -0.2, CM: 0.05, dCD_per_rad: 0, dCL_per_rad: 4.0, dCM_per_rad: 1.0}\n"
+      << "deck_set: DECK\ndamping_ratio: 0.01\ndt_s: 0.01\napproach_length_m: 20\n"
+      << "lanes:\n  - {name: upwind, deck_set: DECK, eccentricity_m: 0.73}\n"
+      << "vehicles:\n  - {vehicle: {from: " << o.file.at("truck").string() << "}, lane: upwind, speed_kmh: 64.4}\n";
+  e = test::run_wvbi("vbi " + (o.dir / "ts_vbi.yaml").string() + " -q -o " + (o.dir / "ts_vbi.h5").string());
+  BOOST_REQUIRE_MESSAGE(e.status == 0, e.out);
+  // A bts: block with a wind.h5 is an error at the block.
+  std::ofstream(o.dir / "ts_bad.yaml")
+      << "modes: {from: " << modes << "}\nwind: {from: " << o.file.at("wind").string() << "}\n"
+      << "bts: {x_center_m: 50}\n"
+      << "coefficients: {B_m: 12, D_m: 2.2, CD: 1.1, CL: -0.25, CM: 0.04, dCD_per_rad: 0.3, dCL_per_rad: 4.5, dCM_per_rad: 1.1}\n"
+      << "deck_set: DECK\n";
+  e = test::run_wvbi("buffeting " + (o.dir / "ts_bad.yaml").string() + " -q -o " + (o.dir / "ts_bad.h5").string());
+  BOOST_TEST(e.status != 0);
+  BOOST_TEST(e.out.find("ts_bad.yaml:3:") != std::string::npos, e.out);
+  BOOST_TEST(e.out.find("is not a .bts file") != std::string::npos, e.out);
 }
 
 BOOST_AUTO_TEST_CASE(bad_requests_are_clear_errors) {

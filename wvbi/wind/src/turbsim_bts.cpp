@@ -108,12 +108,15 @@ BtsFile read_bts(const std::string& path) {
   b.ny = take<std::int32_t>(buf, pos);
   b.n_tower = take<std::int32_t>(buf, pos);
   const auto steps = take<std::int32_t>(buf, pos);
-  b.dz_m = take<float>(buf, pos);
-  b.dy_m = take<float>(buf, pos);
-  b.dt_s = take<float>(buf, pos);
-  b.u_hub_mps = take<float>(buf, pos);
-  b.hub_height_m = take<float>(buf, pos);
-  b.z_bottom_m = take<float>(buf, pos);
+  // Spacings, step and heights are float32 in the file: 0.1 s is stored as 0.100000001490116.
+  // The shortest decimal that gives the same float32 ("0.1") is the value the writer meant.
+  const auto decimal = [&] { return std::stod(fmt::format("{}", take<float>(buf, pos))); };
+  b.dz_m = decimal();
+  b.dy_m = decimal();
+  b.dt_s = decimal();
+  b.u_hub_mps = decimal();
+  b.hub_height_m = decimal();
+  b.z_bottom_m = decimal();
   for (std::size_t c = 0; c < 3; ++c) {
     b.slope[c] = take<float>(buf, pos);
     b.offset[c] = take<float>(buf, pos);
