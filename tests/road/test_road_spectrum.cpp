@@ -3,8 +3,11 @@
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>
+#include <limits>
+#include <stdexcept>
 #include <numbers>
 
+#include "wvbi/road/bessel_k.hpp"
 #include "wvbi/road/road_config.hpp"
 #include "wvbi/road/road_generator.hpp"
 #include "wvbi/road/road_spectrum.hpp"
@@ -91,6 +94,31 @@ BOOST_AUTO_TEST_CASE(general_waviness_closed_form_matches_eq16_integral) {
     }
   BOOST_TEST_MESSAGE("w in {1.5, 2.5, 3, 3.5}: largest |closed form - numerical| = " << worst);
   BOOST_TEST(worst < 1e-7);
+}
+
+BOOST_AUTO_TEST_CASE(bessel_k_gives_the_doubles_of_std_cyl_bessel_k) {
+  // The same algorithm as libstdc++'s (bessel_k.hpp); only the compiler's FMA contraction may
+  // round differently, by an ulp.
+  std::size_t count = 0, differ = 0;
+  double worst = 0;
+  for (double nu : {0.0, 0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0, 3.0}) {
+    const BesselK k(nu);
+    for (double x = 1e-4; x < 700; x *= 1.003) {
+      const double mine = k(x), ref = std::cyl_bessel_k(nu, x);
+      ++count;
+      if (mine != ref) ++differ;
+      worst = std::max(worst, std::abs(mine - ref) / ref);
+    }
+  }
+  BOOST_TEST_MESSAGE("BesselK vs std::cyl_bessel_k: " << differ << " of " << count
+                                                      << " differ, largest relative difference "
+                                                      << worst);
+  BOOST_TEST(worst <= 4 * std::numeric_limits<double>::epsilon());
+  BOOST_TEST(differ * 100 < count);
+  const BesselK k1(1.0);
+  BOOST_TEST(std::isinf(k1(0.0)));
+  BOOST_TEST(std::isnan(k1(-1.0)));
+  BOOST_CHECK_THROW(BesselK(-0.5), std::domain_error);
 }
 
 BOOST_AUTO_TEST_CASE(coherence_limits_and_monotonic) {

@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 
 #include <any>
+#include <chrono>
 #include <cstdio>
 #include <cmath>
 #include <memory>
@@ -20,8 +21,9 @@ namespace {
 class RoadStage final : public Stage {
  public:
   std::string kind() const override { return "road"; }
-  // 2: the root attributes schema/schema_version of h5::write_schema.
-  std::string code_version() const override { return "road-2"; }
+  // 2: the root attributes schema/schema_version of h5::write_schema. 3: the inverse DFT as
+  // P transforms of N/P points (the same sums, other round-off).
+  std::string code_version() const override { return "road-3"; }
   std::string summary() const override {
     return "road roughness of two correlated wheel lines (ISO 8608, inverse FFT), HDF5";
   }
@@ -68,7 +70,10 @@ class RoadStage final : public Stage {
     // The block's own seed wins; otherwise the pipeline's.
     const std::uint64_t seed = c.has_seed ? c.seed : ctx.seed;
     road::RoadReport rep;
+    const auto t0 = std::chrono::steady_clock::now();
     const road::RoadProfile p = road::generate_road(c, seed, ctx.threads, &rep);
+    const double generated_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     double ms0 = 0, ms1 = 0;
     for (std::size_t k = 0; k < p.r[0].size(); ++k) {
       ms0 += p.r[0][k] * p.r[0][k];
@@ -76,11 +81,16 @@ class RoadStage final : public Stage {
     }
     const double m = static_cast<double>(p.samples());
     spdlog::info(
-        "road: 2 lines x {} samples ({} to {} m, dx {} m), {} frequencies, FFT {}: rms {:.4g} / "
-        "{:.4g} m; coefficients {:.3f} s, FFT {:.3f} s",
-        p.samples(), p.x0_m, p.x_last_m(), p.dx_m, rep.bins, rep.fft_length,
-        std::sqrt(ms0 / m), std::sqrt(ms1 / m), rep.seconds_coefficients, rep.seconds_fft);
+        "road: 2 lines x {} samples ({} to {} m, dx {} m), {} frequencies, FFT {} ({} x {}): rms "
+        "{:.4g} / {:.4g} m; generated in {:.3f} s (coefficients {:.3f} s, FFT {:.3f} s)",
+        p.samples(), p.x0_m, p.x_last_m(), p.dx_m, rep.bins, rep.fft_length, rep.fft_split,
+        rep.fft_length / rep.fft_split,
+        std::sqrt(ms0 / m), std::sqrt(ms1 / m), generated_s, rep.seconds_coefficients,
+        rep.seconds_fft);
+    const auto t1 = std::chrono::steady_clock::now();
     road::write_road_file(ctx.output.string(), p, c, seed, ctx.provenance);
+    spdlog::info("road: wrote {} in {:.3f} s", ctx.output.filename().string(),
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count());
   }
 };
 

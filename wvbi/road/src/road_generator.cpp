@@ -4,6 +4,7 @@
 #include <fftw3.h>
 #include <fmt/format.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <complex>
@@ -71,10 +72,11 @@ PlanCache& plan_cache() {
 // FFT buffers reused across calls of the process (an ensemble of records, a sweep): a fresh
 // 16-MB buffer per series and call cost more than its transform, in page faults on first touch
 // (glibc maps blocks this large anew each time). At most kKept buffers stay allocated between
-// calls (4 = one slope-on profile); a buffer's contents are rewritten entirely by every call.
+// calls (the two lines' amplitudes and a transform buffer per thread); a buffer's contents are
+// rewritten entirely by every call.
 class BufferPool {
  public:
-  static constexpr std::size_t kKept = 4;
+  static constexpr std::size_t kKept = 8;
   ~BufferPool() {
     for (auto& [n, p] : free_) fftw_free(p);
   }
@@ -178,17 +180,29 @@ LineOneWeights line_one_weights(LineCorrelation c, double rho) {
   return {0.0, 1.0};
 }
 
-std::vector<double> line_coherence(const RoadConfig& c, int threads) {
+namespace {
+
+// ρ depends only on the frequency grid, the line spacing, w and the correlation model, not on
+// the seed or the record: an ensemble of records computes it once (like the FFTW plan), and the
+// writer's target spectrum (road_h5.cpp) reuses it. The last few grids are kept.
+struct CoherenceTable {
+  std::vector<double> exact;  // ρ(n_m) at every synthesised frequency (0: independent lines)
+  double n_cut = 0;           // at and above it the generator's weights take ρ = 0
+};
+
+std::shared_ptr<const CoherenceTable> make_coherence_table(const RoadConfig& c, int threads) {
+  auto t = std::make_shared<CoherenceTable>();
   const std::int64_t Nn = c.bins();
-  std::vector<double> rho(static_cast<std::size_t>(Nn), 0.0);
-  if (c.correlation == LineCorrelation::independent) return rho;
+  t->exact.assign(static_cast<std::size_t>(Nn), 0.0);
+  if (c.correlation == LineCorrelation::independent) return t;
   const double d = 2.0 * c.half_spacing_m;
+  const IsotropicCoherence coherence(d, c.waviness);
   // ρ decreases monotonically to 0 like x^(w/2-1/2) e^-x. Beyond the x where the weight of the
   // θ term (ρ, or sqrt(ρ) for paper-eq15b) drops below 1e-18 it no longer changes a double
-  // amplitude, so those frequencies skip the Bessel function (~1 µs each).
+  // amplitude, so the generator leaves it out there.
   const double floor_weight = 1e-18;
   auto negligible = [&](double x) {
-    const double rho_x = isotropic_coherence(x / (2.0 * std::numbers::pi * d), d, c.waviness);
+    const double rho_x = coherence(x / (2.0 * std::numbers::pi * d));
     const double weight = c.correlation == LineCorrelation::paper_eq15b ? std::sqrt(rho_x) : rho_x;
     return weight < floor_weight;
   };
@@ -199,28 +213,21 @@ std::vector<double> line_coherence(const RoadConfig& c, int threads) {
       const double mid = 0.5 * (lo + hi);
       (negligible(mid) ? hi : lo) = mid;
     }
-  const double n_cut = hi / (2.0 * std::numbers::pi * d);
+  t->n_cut = hi / (2.0 * std::numbers::pi * d);
   const std::int64_t chunk = 4096, chunks = (Nn + chunk - 1) / chunk;
   parallel_items(threads, static_cast<int>(chunks), [&](int b) {
     const std::int64_t m1 = std::min(Nn, (b + 1) * chunk);
-    for (std::int64_t m = b * chunk; m < m1; ++m) {
-      const double n = c.n_min_cpm + static_cast<double>(m) * c.dn_cpm;
-      if (n < n_cut) rho[static_cast<std::size_t>(m)] = isotropic_coherence(n, d, c.waviness);
-    }
+    for (std::int64_t m = b * chunk; m < m1; ++m)
+      t->exact[static_cast<std::size_t>(m)] =
+          coherence(c.n_min_cpm + static_cast<double>(m) * c.dn_cpm);
   });
-  return rho;
+  return t;
 }
 
-namespace {
-
-// ρ depends only on the frequency grid, the line spacing, w and the correlation model, not on
-// the seed or the record: an ensemble of records computes it once (like the FFTW plan). The
-// last few grids are kept.
-std::shared_ptr<const std::vector<double>> cached_line_coherence(const RoadConfig& c,
-                                                                 int threads) {
+std::shared_ptr<const CoherenceTable> cached_coherence(const RoadConfig& c, int threads) {
   using Key = std::tuple<double, double, std::int64_t, double, double, int>;
   static std::mutex m;
-  static std::vector<std::pair<Key, std::shared_ptr<const std::vector<double>>>> cache;
+  static std::vector<std::pair<Key, std::shared_ptr<const CoherenceTable>>> cache;
   const Key key{c.n_min_cpm, c.dn_cpm, c.bins(), c.half_spacing_m, c.waviness,
                 static_cast<int>(c.correlation)};
   {
@@ -228,12 +235,91 @@ std::shared_ptr<const std::vector<double>> cached_line_coherence(const RoadConfi
     for (const auto& [k, v] : cache)
       if (k == key) return v;
   }
-  auto v = std::make_shared<const std::vector<double>>(line_coherence(c, threads));
+  auto v = make_coherence_table(c, std::max(1, threads));
   const std::lock_guard lock(m);
   if (cache.size() >= 4) cache.erase(cache.begin());
   cache.emplace_back(key, v);
   return v;
 }
+
+// ρ_m as the generator's weights use it.
+double weight_coherence(const CoherenceTable& t, double n, std::size_t m) {
+  return n < t.n_cut ? t.exact[m] : 0.0;
+}
+
+}  // namespace
+
+std::vector<double> line_coherence(const RoadConfig& c, int threads) {
+  const auto t = cached_coherence(c, threads);
+  std::vector<double> rho(t->exact.size(), 0.0);
+  for (std::size_t m = 0; m < rho.size(); ++m)
+    rho[m] = weight_coherence(*t, c.n_min_cpm + static_cast<double>(m) * c.dn_cpm, m);
+  return rho;
+}
+
+std::shared_ptr<const std::vector<double>> target_coherence(const RoadConfig& c, int threads) {
+  auto t = cached_coherence(c, threads);
+  return {t, &t->exact};
+}
+
+namespace {
+
+// The spectrum occupies the first Nn of the N bins. With P dividing N and Nn <= L = N/P, the
+// N-point inverse DFT splits into P inverse DFTs of L points (decimation in frequency):
+//   y_{r+Pq} = sum_{m<L} (a_m w_N^{mr}) w_L^{mq},   w_N = e^{i2π/N},  r < P,  q < L,
+// the same sums to round-off, with 1/P of the memory (the paper's road: 5 transforms of 200,000
+// points, 3.2 MB each, instead of one of 10^6 points, 16 MB, per series: a one-shot run's page
+// faults were most of its time) and transforms that fit in the cache. The largest such P.
+std::int64_t split_factor(std::int64_t N, std::int64_t Nn) {
+  for (std::int64_t P = N / Nn; P > 1; --P)
+    if (N % P == 0) return P;
+  return 1;
+}
+
+// The twists w_N^{mr} for m < L, r < P as products of two exact tables (m = hi B + lo), each
+// entry from the exact fraction ((m r) mod N) / N: ~1 ulp, no recurrence.
+class Twists {
+ public:
+  static constexpr std::int64_t kB = 1024;
+  Twists(std::int64_t N, std::int64_t P, std::int64_t L)
+      : hi_count_((L + kB - 1) / kB), lo_(static_cast<std::size_t>(P * kB)),
+        hi_(static_cast<std::size_t>(P * hi_count_)) {
+    const double inv = 1.0 / static_cast<double>(N);
+    for (std::int64_t r = 0; r < P; ++r) {
+      for (std::int64_t t = 0; t < kB; ++t)
+        phasor(static_cast<double>((r * t) % N) * inv, lo_[static_cast<std::size_t>(r * kB + t)]);
+      for (std::int64_t h = 0; h < hi_count_; ++h)
+        phasor(static_cast<double>((r * kB * h) % N) * inv,
+               hi_[static_cast<std::size_t>(r * hi_count_ + h)]);
+    }
+  }
+  // out[m] = in[m] w_N^{mr} for m < count (complex numbers as (re, im) pairs).
+  void apply(std::int64_t r, const fftw_complex* in, fftw_complex* out, std::int64_t count) const {
+    const std::complex<double>* lo = lo_.data() + r * kB;
+    for (std::int64_t h = 0; h * kB < count; ++h) {
+      const std::complex<double> hv = hi_[static_cast<std::size_t>(r * hi_count_ + h)];
+      const std::int64_t m0 = h * kB, m1 = std::min(count, m0 + kB);
+      for (std::int64_t m = m0; m < m1; ++m) {
+        const std::complex<double> l = lo[m - m0];
+        // Written out: std::complex's operator* checks for NaN/inf on every product.
+        const double tr = hv.real() * l.real() - hv.imag() * l.imag();
+        const double ti = hv.real() * l.imag() + hv.imag() * l.real();
+        const double ar = in[m][0], ai = in[m][1];
+        out[m][0] = ar * tr - ai * ti;
+        out[m][1] = ar * ti + ai * tr;
+      }
+    }
+  }
+
+ private:
+  static void phasor(double u, std::complex<double>& z) {
+    double re = 0, im = 0;
+    wvbi::unit_phasor(u, re, im);
+    z = {re, im};
+  }
+  std::int64_t hi_count_;
+  std::vector<std::complex<double>> lo_, hi_;
+};
 
 }  // namespace
 
@@ -255,88 +341,97 @@ RoadProfile generate_road(const RoadConfig& c, std::uint64_t seed, int threads,
   const std::uint64_t s_theta = wvbi::phase_stream(seed, rec, kRoadStreamTag, 0);
   const std::uint64_t s_phi = wvbi::phase_stream(seed, rec, kRoadStreamTag, 1);
   const std::int64_t first = std::llround(c.n_min_cpm / c.dn_cpm);
-  const fftw_plan plan = plan_cache().get(N);
+  const std::int64_t P = split_factor(N, Nn), L = N / P;
+  const fftw_plan plan = plan_cache().get(L);
 
   const auto t0 = Clock::now();
-  const std::shared_ptr<const std::vector<double>> rho_ptr = cached_line_coherence(c, threads);
-  const std::vector<double>& rho = *rho_ptr;
-  // Series: r of line 0, r of line 1, then (with slope) dr/dx of line 0 and line 1.
-  const int series = c.slope ? 2 * kLines : kLines;
-  std::vector<std::unique_ptr<FftwBuffer>> buf;
-  for (int s = 0; s < series; ++s)
-    buf.push_back(std::make_unique<FftwBuffer>(static_cast<std::size_t>(N)));
+  const std::shared_ptr<const CoherenceTable> rho_table = cached_coherence(c, threads);
+  // Complex amplitudes of each line at x_a: A_m e^{i(θ_m + 2π n_m x_a)} (Eq. 15 with the phases
+  // referred to x = 0 of the SP, so that the profile at a given x does not depend on where it
+  // starts), m < Nn.
+  std::array<FftwBuffer, kLines> amp{FftwBuffer(static_cast<std::size_t>(Nn)),
+                                     FftwBuffer(static_cast<std::size_t>(Nn))};
   for (int j = 0; j < kLines; ++j) {
     out.r[static_cast<std::size_t>(j)].resize(static_cast<std::size_t>(M));
     if (c.slope) out.slope[static_cast<std::size_t>(j)].resize(static_cast<std::size_t>(M));
   }
-
-  // Complex amplitudes at x_a: A_m e^{i(θ_m + 2π n_m x_a)} (Eq. 15 with the phases referred to
-  // x = 0 of the SP, so that the profile at a given x does not depend on where it starts).
-  const std::int64_t chunk = 8192, chunks = (N + chunk - 1) / chunk;
+  const std::int64_t chunk = 8192, chunks = (Nn + chunk - 1) / chunk;
   parallel_items(threads, static_cast<int>(chunks), [&](int b) {
-    const std::int64_t m0 = b * chunk, m1 = std::min(N, m0 + chunk);
-    for (std::int64_t m = m0; m < std::min(m1, Nn); ++m) {
+    const std::int64_t m1 = std::min(Nn, (b + 1) * chunk);
+    for (std::int64_t m = b * chunk; m < m1; ++m) {
       const double n = c.n_min_cpm + static_cast<double>(m) * c.dn_cpm;
       const double gd = displacement_psd(n, c.gd_n0_m3, c.n0_cpm, c.waviness);  // Eq. (27)
-      const double amp = std::sqrt(2.0 * gd * c.dn_cpm);                        // Eq. (15a)
+      const double a = std::sqrt(2.0 * gd * c.dn_cpm);                          // Eq. (15a)
       const double shift = frac(n * x_a);
       const auto idx = static_cast<std::uint64_t>(first + m);
       double tr = 0, ti = 0, pr = 0, pi = 0;
       wvbi::unit_phasor(frac(wvbi::phase_fraction(s_theta, idx) + shift), tr, ti);
       wvbi::unit_phasor(frac(wvbi::phase_fraction(s_phi, idx) + shift), pr, pi);
       // Eq. (15b): the θ_m term shared with line 0 and an independent φ_m term.
-      const LineOneWeights w = line_one_weights(c.correlation, rho[static_cast<std::size_t>(m)]);
-      const double re[kLines] = {amp * tr, amp * (w.theta * tr + w.phi * pr)};
-      const double im[kLines] = {amp * ti, amp * (w.theta * ti + w.phi * pi)};
-      const double k = 2.0 * std::numbers::pi * n;
-      for (int j = 0; j < kLines; ++j) {
-        buf[static_cast<std::size_t>(j)]->data[m][0] = re[j];
-        buf[static_cast<std::size_t>(j)]->data[m][1] = im[j];
-        if (c.slope) {
-          // d/dx Re[a e^{i2π n x}] = Re[i 2π n a e^{i2π n x}].
-          buf[static_cast<std::size_t>(kLines + j)]->data[m][0] = -k * im[j];
-          buf[static_cast<std::size_t>(kLines + j)]->data[m][1] = k * re[j];
-        }
-      }
-    }
-    if (m1 > Nn) {
-      const std::int64_t z0 = std::max(m0, Nn);
-      for (auto& bptr : buf)
-        std::memset(bptr->data + z0, 0, static_cast<std::size_t>(m1 - z0) * sizeof(fftw_complex));
+      const LineOneWeights w = line_one_weights(
+          c.correlation, weight_coherence(*rho_table, n, static_cast<std::size_t>(m)));
+      amp[0].data[m][0] = a * tr;
+      amp[0].data[m][1] = a * ti;
+      amp[1].data[m][0] = a * (w.theta * tr + w.phi * pr);
+      amp[1].data[m][1] = a * (w.theta * ti + w.phi * pi);
     }
   });
   const auto t1 = Clock::now();
-  parallel_items(threads, series, [&](int s) {
-    fftw_execute_dft(plan, buf[static_cast<std::size_t>(s)]->data,
-                     buf[static_cast<std::size_t>(s)]->data);
-  });
-  const auto t2 = Clock::now();
+  // Series: r of line 0, r of line 1, then (with slope) dr/dx of line 0 and line 1; each in P
+  // residues r (the outputs k = r + P q), all independent: the same bytes for any thread count.
+  const int series = c.slope ? 2 * kLines : kLines;
+  const Twists twists(N, P, L);
   // r(x_a + k dx) = Re[e^{i2π n1 k dx} y_k], since e^{i2π m dn k dx} = e^{i2π mk/N}.
   const double n1dx = c.n_min_cpm * c.dx_m;
-  std::vector<char> finite(static_cast<std::size_t>(series), 1);
-  parallel_items(threads, series, [&](int s) {
-    const fftw_complex* y = buf[static_cast<std::size_t>(s)]->data;
+  const int items = series * static_cast<int>(P);
+  std::vector<char> finite(static_cast<std::size_t>(items), 1);
+  parallel_items(threads, items, [&](int item) {
+    const int s = item / static_cast<int>(P);
+    const std::int64_t r = item % P;
+    const fftw_complex* a = amp[static_cast<std::size_t>(s % kLines)].data;
+    const bool derivative = s >= kLines;
+    FftwBuffer buf(static_cast<std::size_t>(L));
+    if (derivative) {
+      for (std::int64_t m = 0; m < Nn; ++m) {
+        // d/dx Re[a e^{i2π n x}] = Re[i 2π n a e^{i2π n x}].
+        const double k = 2.0 * std::numbers::pi * (c.n_min_cpm + static_cast<double>(m) * c.dn_cpm);
+        const double re = a[m][0], im = a[m][1];
+        buf.data[m][0] = -k * im;
+        buf.data[m][1] = k * re;
+      }
+      if (r != 0) twists.apply(r, buf.data, buf.data, Nn);
+    } else if (r != 0) {
+      twists.apply(r, a, buf.data, Nn);
+    } else {
+      std::memcpy(buf.data, a, static_cast<std::size_t>(Nn) * sizeof(fftw_complex));
+    }
+    std::memset(buf.data + Nn, 0, static_cast<std::size_t>(L - Nn) * sizeof(fftw_complex));
+    fftw_execute_dft(plan, buf.data, buf.data);
     double* dst = s < kLines ? out.r[static_cast<std::size_t>(s)].data()
                              : out.slope[static_cast<std::size_t>(s - kLines)].data();
     bool ok = true;
-    for (std::int64_t k = 0; k < M; ++k) {
+    for (std::int64_t q = 0, k = r; k < M; ++q, k += P) {
       double cr = 0, ci = 0;
       wvbi::unit_phasor(frac(n1dx * static_cast<double>(k)), cr, ci);
-      dst[k] = cr * y[k][0] - ci * y[k][1];
+      dst[k] = cr * buf.data[q][0] - ci * buf.data[q][1];
       ok = ok && std::isfinite(dst[k]);
     }
-    finite[static_cast<std::size_t>(s)] = ok;
+    finite[static_cast<std::size_t>(item)] = ok;
   });
-  for (int s = 0; s < series; ++s)
-    if (!finite[static_cast<std::size_t>(s)])
+  const auto t2 = Clock::now();
+  for (int item = 0; item < items; ++item)
+    if (!finite[static_cast<std::size_t>(item)]) {
+      const int s = item / static_cast<int>(P);
       throw std::runtime_error(fmt::format("road: the synthesised {} of line {} is not finite",
                                            s < kLines ? "profile" : "slope", s % kLines));
+    }
   const auto t3 = Clock::now();
   if (report) {
     report->seconds_coefficients = std::chrono::duration<double>(t1 - t0).count();
     report->seconds_fft = std::chrono::duration<double>(t2 - t1).count();
     report->seconds_output = std::chrono::duration<double>(t3 - t2).count();
     report->fft_length = N;
+    report->fft_split = P;
     report->bins = Nn;
   }
   return out;

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "meshio/atomic_file.hpp"
+#include "wvbi/road/road_generator.hpp"
 #include "wvbi/road/road_spectrum.hpp"
 #include "meshio/yaml_attrs.hpp"  // flatten_attrs: the configuration as root attributes
 
@@ -59,12 +60,12 @@ void write_road_file(const std::string& path, const RoadProfile& p, const RoadCo
   // The target spectra of the synthesised frequencies, for checks with h5py.
   const std::int64_t Nn = c.bins();
   Eigen::VectorXd n(Nn), gd(Nn), rho(Nn);
+  // ρ as generate_road computed it for this grid (cached in the process; ~200,000 K_ν values).
+  const auto target_rho = target_coherence(c, 1);
   for (std::int64_t m = 0; m < Nn; ++m) {
     n[m] = c.n_min_cpm + static_cast<double>(m) * c.dn_cpm;
     gd[m] = displacement_psd(n[m], c.gd_n0_m3, c.n0_cpm, c.waviness);
-    rho[m] = c.correlation == LineCorrelation::independent
-                 ? 0.0
-                 : isotropic_coherence(n[m], 2.0 * c.half_spacing_m, c.waviness);
+    rho[m] = (*target_rho)[static_cast<std::size_t>(m)];
   }
 
   {

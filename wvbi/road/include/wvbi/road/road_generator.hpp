@@ -6,6 +6,7 @@
 // Eq. (15) to round-off, at the cost of one complex FFT per series.
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "wvbi/road/road_config.hpp"
@@ -38,9 +39,15 @@ LineOneWeights line_one_weights(LineCorrelation c, double rho);
 // (0 for independent lines; frequencies where ρ no longer changes a double amplitude are 0).
 std::vector<double> line_coherence(const RoadConfig& c, int threads);
 
+// ρ(n_m) of Eq. (16) at every synthesised frequency, without that cutoff (0 for independent
+// lines): the target the writer records. Computed once per frequency grid and line pair in a
+// process (shared with generate_road), on up to `threads` threads; the values do not depend on it.
+std::shared_ptr<const std::vector<double>> target_coherence(const RoadConfig& c, int threads);
+
 struct RoadReport {
   double seconds_coefficients = 0, seconds_fft = 0, seconds_output = 0;
   std::int64_t fft_length = 0, bins = 0;
+  std::int64_t fft_split = 1;  // the N-point transform as fft_split transforms of N/fft_split
 };
 
 // The two lines over the approaches and the deck. `threads` (>= 1) only splits the independent
