@@ -163,17 +163,27 @@ BOOST_AUTO_TEST_CASE(gc_removes_only_wvbi_temporaries_and_dry_run_lists_them) {
   const fs::path foreign = st.store / "tmp" / "notes.txt";
   std::ofstream(foreign) << "my notes";
   std::ofstream(st.store / ".index.wvbi-tmp.somehost.999999.3") << "x";
+  // A run killed while rewriting its lock file leaves the lock's temporary beside it; a
+  // temporary of another file in the user's directory is not the store's to judge.
+  const fs::path lock_tmp = st.file.parent_path() / ".p.lock.wvbi-tmp.somehost.999999.4";
+  const fs::path other_tmp = st.file.parent_path() / ".results.csv.wvbi-tmp.somehost.999999.5";
+  std::ofstream(lock_tmp) << "tasks:";
+  std::ofstream(other_tmp) << "x";
   const auto dry = st.run("gc " + st.file.string() + " --dry-run");
   BOOST_TEST_MESSAGE(dry.out);
   BOOST_TEST(dry.status == 0);
   BOOST_TEST(dry.out.find("would remove " + mine.string()) != std::string::npos, dry.out);
   BOOST_TEST(dry.out.find("notes.txt") == std::string::npos, dry.out);
   BOOST_TEST(fs::exists(mine));
+  BOOST_TEST(dry.out.find("would remove " + lock_tmp.string()) != std::string::npos, dry.out);
+  BOOST_TEST(fs::exists(lock_tmp));
   const auto gc = st.run("gc " + st.file.string());
   BOOST_TEST(gc.status == 0, gc.out);
   BOOST_TEST(!fs::exists(mine));
   BOOST_TEST(!fs::exists(st.store / ".index.wvbi-tmp.somehost.999999.3"));
   BOOST_TEST(fs::exists(foreign), "gc deleted a file wvbi did not make");
+  BOOST_TEST(!fs::exists(lock_tmp));
+  BOOST_TEST(fs::exists(other_tmp), "gc deleted a temporary that is not the store's or the lock's");
   const auto noop = st.run("run " + st.file.string() + " --dry-run");
   BOOST_TEST(noop.out.find("0 of 6 tasks would run") != std::string::npos, noop.out);
 }

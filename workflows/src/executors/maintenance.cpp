@@ -60,11 +60,14 @@ int print_status(const fs::path& file, const StageRegistry& stages, bool paths) 
 
 namespace {
 
-// wvbi's own temporaries under the store (staging directories in tmp/, AtomicFile temporaries
-// anywhere, `.old` entries being deleted) that no live process can still be using: when no run
-// holds the store's run lock, all of them; otherwise only those of processes of this host that
-// are gone. Files wvbi did not make are never touched.
-std::vector<fs::path> stale_temporaries(const Store& store, bool no_live_run) {
+// wvbi's own temporaries that no live process can still be using: under the store (staging
+// directories in tmp/, AtomicFile temporaries anywhere, `.old` entries being deleted) and the
+// lock file's own AtomicFile temporaries beside it (a run killed while rewriting the lock leaves
+// one there). When no run holds the store's run lock, all of them; otherwise only those of
+// processes of this host that are gone. Files wvbi did not make are never touched: beside the
+// lock file only temporaries whose target is the lock file itself are considered.
+std::vector<fs::path> stale_temporaries(const Store& store, const fs::path& lock_file,
+                                        bool no_live_run) {
   std::vector<fs::path> out;
   char host_buf[256] = {};
   gethostname(host_buf, sizeof host_buf - 1);
@@ -84,6 +87,11 @@ std::vector<fs::path> stale_temporaries(const Store& store, bool no_live_run) {
   for (const auto& sub : {"logs", "objects", ""})
     for (const auto& e : fs::directory_iterator(store.root() / sub, ec))
       if (e.is_regular_file(ec)) consider(e.path());
+  const std::string lock_prefix = "." + lock_file.filename().string() + ".wvbi-tmp.";
+  const fs::path lock_dir = lock_file.has_parent_path() ? lock_file.parent_path() : fs::path(".");
+  for (const auto& e : fs::directory_iterator(lock_dir, ec))
+    if (e.path().filename().string().starts_with(lock_prefix) && e.is_regular_file(ec))
+      consider(e.path());
   return out;
 }
 
@@ -119,7 +127,7 @@ int collect_garbage(const fs::path& file, bool dry_run, const StageRegistry& sta
     ++removed;
   }
   std::size_t temporaries = 0;
-  for (const auto& t : stale_temporaries(store, exclusive.held())) {
+  for (const auto& t : stale_temporaries(store, p.lock_file, exclusive.held())) {
     bytes += bytes_under(t);
     std::printf("%s %s (left by an interrupted run)\n", verb, t.string().c_str());
     std::error_code ec;
