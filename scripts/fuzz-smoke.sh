@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
-# The CI fuzz smoke (CTest test `fuzz_smoke` of the ordinary builds, labels fuzz and slow):
-# builds the libFuzzer targets with clang (preset `fuzz`, build/fuzz) and runs each for
-# WVBI_FUZZ_SECONDS (25 s by default) from its seed corpus. Skipped (exit 77) with a message
-# where clang or its libFuzzer is missing (scripts/install-deps.sh installs the Debian `clang`).
+# A fuzz smoke by hand, in the campaign tree: builds the libFuzzer targets with clang (preset
+# `fuzz`, build/fuzz, full coverage instrumentation) and runs each for WVBI_FUZZ_SECONDS (25 s by
+# default) from its seed corpus. Exit 77 with a message where clang or its libFuzzer is missing
+# (scripts/install-deps.sh installs the Debian `clang`). The CI does not call this: its
+# sanitizer stage (scripts/test.sh, preset ci-asan) builds the fuzz targets in the same tree as
+# the sanitized unit tests and runs them for 10 s each.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 probe_dir=$(mktemp -d)

@@ -1,12 +1,12 @@
 # Fuzzing (issue 10). The entry points (fuzz_meshio.cpp, fuzz_aero.cpp, fuzz_pipeline.cpp) are
-# built twice:
-#  - always, into test_fuzz_regressions (label unit): every kept input under tests/data/fuzz/
+# used twice:
+#  - always, by test_fuzz_regressions (label unit): every kept input under tests/data/fuzz/
 #    (fixed crashes and hand-written hostile seeds) replayed with the ordinary compiler;
-#  - with -DWVBI_FUZZ=ON (clang only, preset `fuzz`), as libFuzzer executables fuzz_<target>
-#    under ASan + UBSan, each registered as a CTest test `fuzz_<target>` (label fuzz) that runs
-#    WVBI_FUZZ_SECONDS from the seed corpus below and fails on any finding.
-# In the ordinary builds the CTest test `fuzz_smoke` (labels fuzz, slow) builds the `fuzz`
-# preset and runs those tests, or is skipped with a message where clang's libFuzzer is missing.
+#  - with -DWVBI_FUZZ=ON (clang only), by libFuzzer executables fuzz_<target> under ASan +
+#    UBSan, each registered as a CTest test `fuzz_<target>` (label fuzz) that runs
+#    WVBI_FUZZ_SECONDS from the seed corpus below and fails on any finding. The CI's sanitizer
+#    stage (preset ci-asan) is such a tree: it runs the unit tests and these fuzz tests (10 s per
+#    target) on the same compiled libraries. Preset `fuzz` is for long campaigns.
 # Target -> the harness library that holds its entry (so that fuzz_inp needs only meshio).
 set(fuzz_targets inp frd csv_modes aero_csv openfoam pipeline)
 set(fuzz_group_inp meshio)
@@ -65,8 +65,4 @@ if(WVBI_FUZZ)
               "${CMAKE_CURRENT_BINARY_DIR}/corpus/${t}" ${seeds})
     set_tests_properties(fuzz_${t} PROPERTIES LABELS fuzz TIMEOUT 600)
   endforeach()
-else()
-  add_test(NAME fuzz_smoke COMMAND "${PROJECT_SOURCE_DIR}/scripts/fuzz-smoke.sh")
-  set_tests_properties(fuzz_smoke PROPERTIES LABELS "fuzz;slow" TIMEOUT 3600 SKIP_RETURN_CODE 77
-    RUN_SERIAL TRUE)
 endif()
