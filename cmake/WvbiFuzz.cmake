@@ -9,7 +9,8 @@
 #    WVBI_FUZZ_COVERAGE=edges, only the cheap inline edge counters, because comparison tracing
 #    calls into the runtime at every comparison and would slow every unit test of that stage.
 option(WVBI_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; instruments every target)" OFF)
-set(WVBI_FUZZ_SECONDS 25 CACHE STRING "Seconds each fuzz_<target> CTest test runs")
+set(WVBI_FUZZ_BUDGET 25s CACHE STRING
+    "Each fuzz_<target> CTest test: Ns (N seconds, random libFuzzer seed) or ci (the fixed run count per target of tests/fuzz/CMakeLists.txt from a fixed seed: reproducible)")
 set(WVBI_FUZZ_COVERAGE full CACHE STRING
     "Coverage instrumentation of WVBI_FUZZ builds: full (fuzzer-no-link) or edges (counters only)")
 set_property(CACHE WVBI_FUZZ_COVERAGE PROPERTY STRINGS full edges)

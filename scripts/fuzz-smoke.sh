@@ -23,7 +23,7 @@ if ! command -v clang++ >/dev/null ||
 fi
 export CCACHE_BASEDIR="$PWD"
 jobs=${WVBI_FUZZ_JOBS:-$(nproc)}
-cmake --preset fuzz -DWVBI_FUZZ_SECONDS="${WVBI_FUZZ_SECONDS:-25}" >/dev/null
+cmake --preset fuzz -DWVBI_FUZZ_BUDGET="${WVBI_FUZZ_SECONDS:-25}s" >/dev/null
 cmake --build --preset fuzz -j "$jobs" --target wvbi_fuzz_targets
 status=0
 ctest --preset fuzz || status=$?

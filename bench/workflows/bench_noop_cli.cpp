@@ -8,10 +8,6 @@
 //   cases: records (one wind step over N records), grid (10 beta x N/10 records),
 //          modal (a modal basis and N-1 wind tasks that read their points from it)
 #include <fmt/format.h>
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
 
 #include <algorithm>
 #include <chrono>
@@ -23,6 +19,8 @@
 #include <string>
 #include <vector>
 
+#include "spawn_process.hpp"
+
 #ifndef WVBI_EXE
 #define WVBI_EXE "wvbi"
 #endif
@@ -30,49 +28,12 @@
 #define WVBI_SOURCE_DIR "."
 #endif
 
-extern char** environ;
 
 namespace fs = std::filesystem;
+using wvbi::test::run_timed;
+using wvbi::test::Timing;
 
 namespace {
-
-struct Timing {
-  double wall = 0, cpu = 0;
-  int status = -1;
-};
-
-// Runs `argv` with `extra_env` added, stdout and stderr to `log`; the child's own times.
-Timing run(const std::vector<std::string>& argv, const std::vector<std::string>& extra_env,
-           const fs::path& log) {
-  std::vector<char*> args;
-  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  std::vector<std::string> env_text(extra_env);
-  for (char** e = environ; *e; ++e) env_text.emplace_back(*e);
-  std::vector<char*> env;
-  for (auto& e : env_text) env.push_back(e.data());
-  env.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, 1, 2);
-  Timing t;
-  const auto t0 = std::chrono::steady_clock::now();
-  pid_t pid = 0;
-  if (posix_spawn(&pid, args[0], &fa, nullptr, args.data(), env.data()) != 0) {
-    posix_spawn_file_actions_destroy(&fa);
-    return t;
-  }
-  posix_spawn_file_actions_destroy(&fa);
-  int status = 0;
-  rusage u{};
-  if (wait4(pid, &status, 0, &u) != pid) return t;
-  t.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  t.cpu = static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
-          1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-  t.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return t;
-}
 
 // A tiny field: 2 points, 64 time steps. The no-op cost does not depend on the field's size.
 constexpr const char* kWind =
@@ -148,7 +109,7 @@ int main(int argc, char** argv) {
     const fs::path file = dir / (c + ".yaml");
     std::ofstream(file) << pipeline_text(c, n);
     const fs::path log = dir / (c + ".log");
-    const Timing first = run({exe, "-q", "run", file.string()}, {"WVBI_FSYNC=0"}, log);
+    const Timing first = run_timed({exe, "-q", "run", file.string()}, {"WVBI_FSYNC=0"}, log.string());
     if (first.status != 0) {
       std::ifstream in(log);
       const std::string out((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -159,7 +120,7 @@ int main(int argc, char** argv) {
     }
     std::vector<Timing> t;
     for (int r = 0; r < repeat; ++r) {
-      t.push_back(run({exe, "-q", "run", file.string()}, {}, log));
+      t.push_back(run_timed({exe, "-q", "run", file.string()}, {}, log.string()));
       std::ifstream in(log);
       const std::string out((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
       if (t.back().status != 0 || !all_cached(out, n)) {

@@ -10,12 +10,17 @@ void parse_input_ref(ConfigReader& top, const std::string& key,
     if (required) top.error(key, fmt::format("missing: give {}: {{from: FILE_OR_STEP}}", key));
     return;
   }
-  const YAML::Node n = top.raw(key);
+  parse_input_ref_node(top.raw(key), top, key, base_dir, ref);
+}
+
+void parse_input_ref_node(const YAML::Node& n, ConfigReader& top, const std::string& context,
+                          const std::filesystem::path& base_dir, InputRef& ref) {
   if (!n.IsMap()) {
-    top.error(key, fmt::format("expected a mapping {}: {{from: FILE_OR_STEP}}", key));
+    top.diagnostics().error(location_of(n, top.file()),
+                            fmt::format("{}: expected a mapping {{from: FILE_OR_STEP}}", context));
     return;
   }
-  ConfigReader r(n, top.file(), top.diagnostics(), key);
+  ConfigReader r(n, top.file(), top.diagnostics(), context);
   ref.from = r.string("from");
   r.finish();
   if (ref.from.empty()) return;

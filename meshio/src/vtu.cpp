@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "meshio/atomic_file.hpp"
+#include "meshio/markup_escape.hpp"
 
 namespace wvbi::vtk {
 
@@ -23,22 +24,6 @@ void Grid::add_cell(std::uint8_t type, std::initializer_list<std::int64_t> point
 }
 
 namespace {
-
-// XML attribute text: names are wvbi's own, but escape anyway so a node-set name cannot break
-// the file.
-std::string xml_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 void check_finite(const std::vector<double>& v, const std::string& what) {
   for (std::size_t i = 0; i < v.size(); ++i)
@@ -55,7 +40,7 @@ class VtuBuilder {
   template <class T>
   void array(const char* type, const std::string& name, int components, const std::vector<T>& v,
              const std::string& extra_attrs = "") {
-    xml_ += fmt::format("        <DataArray type=\"{}\" Name=\"{}\"", type, xml_escape(name));
+    xml_ += fmt::format("        <DataArray type=\"{}\" Name=\"{}\"", type, escape_markup(name));
     if (components > 1) xml_ += fmt::format(" NumberOfComponents=\"{}\"", components);
     xml_ += extra_attrs;
     if (enc_ == Encoding::ascii) {
@@ -103,7 +88,7 @@ class VtuBuilder {
 std::string components_attrs(const Array& a) {
   std::string s;
   for (std::size_t c = 0; c < a.component_names.size(); ++c)
-    s += fmt::format(" ComponentName{}=\"{}\"", c, xml_escape(a.component_names[c]));
+    s += fmt::format(" ComponentName{}=\"{}\"", c, escape_markup(a.component_names[c]));
   return s;
 }
 
@@ -154,7 +139,7 @@ std::string format_vtu(const Grid& g, Encoding encoding) {
   b.text(fmt::format("    <Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n", np, nc));
   b.text(g.active_vectors.empty()
              ? std::string("      <PointData>\n")
-             : fmt::format("      <PointData Vectors=\"{}\">\n", xml_escape(g.active_vectors)));
+             : fmt::format("      <PointData Vectors=\"{}\">\n", escape_markup(g.active_vectors)));
   for (const Array& a : g.point_data)
     b.array("Float64", a.name, a.components, a.values, components_attrs(a));
   for (const IntArray& a : g.point_ids) b.array("Int64", a.name, 1, a.values);
@@ -181,7 +166,7 @@ std::string format_pvd(const std::vector<PvdEntry>& entries) {
     if (!std::isfinite(e.timestep))
       throw std::invalid_argument("PVD: a non-finite timestep for " + e.file);
     s += fmt::format("    <DataSet timestep=\"{:.17g}\" group=\"\" part=\"0\" file=\"{}\"/>\n",
-                     e.timestep, xml_escape(e.file));
+                     e.timestep, escape_markup(e.file));
   }
   s += "  </Collection>\n</VTKFile>\n";
   return s;

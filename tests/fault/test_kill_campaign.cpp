@@ -7,9 +7,7 @@
 // no temporary of wvbi is left anywhere. WVBI_KILL_SEED=N picks other moments (the default is
 // fixed, so a failure can be replayed).
 #include <boost/test/unit_test.hpp>
-#include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
@@ -22,9 +20,9 @@
 #include <random>
 #include <thread>
 
+#include "lock_file_view.hpp"
 #include "run_command.hpp"
-
-extern char** environ;
+#include "spawn_process.hpp"
 
 using namespace wvbi::test;
 namespace fs = std::filesystem;
@@ -46,29 +44,8 @@ std::string pipeline() {
          "    dt_s: 0.1\n    duration_s: 60\n    lags: exact\n";
 }
 
-// task id -> (key, output SHA-256) as the lock file records them.
-std::map<std::string, std::pair<std::string, std::string>> lock_outputs(const fs::path& lock) {
-  std::map<std::string, std::pair<std::string, std::string>> out;
-  const YAML::Node n = YAML::LoadFile(lock.string());
-  for (const auto& kv : n["tasks"])
-    out[kv.first.as<std::string>()] = {kv.second["key"].as<std::string>(),
-                                       kv.second["output"]["sha256"].as<std::string>()};
-  return out;
-}
-
 pid_t spawn_run(const fs::path& file, const fs::path& log) {
-  std::vector<std::string> args = {WVBI_EXE, "-q", "run", file.string(), "-j", "2"};
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, 1, 2);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  return rc == 0 ? pid : -1;
+  return spawn_logged({WVBI_EXE, "-q", "run", file.string(), "-j", "2"}, log.string());
 }
 
 // Every entry visible in objects/: key -> output SHA-256 from its manifest. An entry without a

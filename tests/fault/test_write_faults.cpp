@@ -13,6 +13,7 @@
 #include <random>
 #include <set>
 
+#include "lock_file_view.hpp"
 #include "run_command.hpp"
 
 using namespace wvbi::test;
@@ -38,16 +39,6 @@ std::string pipeline(int records) {
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-// task id -> (key, output SHA-256) as the lock file records them.
-std::map<std::string, std::pair<std::string, std::string>> lock_outputs(const fs::path& lock) {
-  std::map<std::string, std::pair<std::string, std::string>> out;
-  const YAML::Node n = YAML::LoadFile(lock.string());
-  for (const auto& kv : n["tasks"])
-    out[kv.first.as<std::string>()] = {kv.second["key"].as<std::string>(),
-                                       kv.second["output"]["sha256"].as<std::string>()};
-  return out;
 }
 
 std::string wvbi_cmd(const std::string& env, const std::string& args) {

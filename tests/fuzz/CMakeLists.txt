@@ -4,9 +4,9 @@
 #    (fixed crashes and hand-written hostile seeds) replayed with the ordinary compiler;
 #  - with -DWVBI_FUZZ=ON (clang only), by libFuzzer executables fuzz_<target> under ASan +
 #    UBSan, each registered as a CTest test `fuzz_<target>` (label fuzz) that runs
-#    WVBI_FUZZ_SECONDS from the seed corpus below and fails on any finding. The CI's sanitizer
-#    stage (preset ci-asan) is such a tree: it runs the unit tests and these fuzz tests (10 s per
-#    target) on the same compiled libraries. Preset `fuzz` is for long campaigns.
+#    WVBI_FUZZ_BUDGET from the seed corpus below and fails on any finding. The CI's sanitizer
+#    stage (preset ci-asan) is such a tree: it runs the unit tests and these fuzz tests (a fixed
+#    number of runs per target) on the same compiled libraries. Preset `fuzz` is for long campaigns.
 # Target -> the harness library that holds its entry (so that fuzz_inp needs only meshio).
 set(fuzz_targets inp frd csv_modes aero_csv openfoam pipeline)
 set(fuzz_group_inp meshio)
@@ -45,6 +45,25 @@ if(WVBI_FUZZ)
                      "${S}/tests/data/openfoam/legacy/alpha_3/postProcessing/*/*/*.dat")
   set(seeds_pipeline "${S}/examples/pipeline/*.yaml")
 
+  # WVBI_FUZZ_BUDGET=ci (preset ci-asan): a fixed number of executions per target from a fixed
+  # libFuzzer seed, about 10 s each on the 2-core CI machine, so that the CI smoke replays the
+  # same inputs every time (scripts/fuzz-run.sh). Otherwise WVBI_FUZZ_BUDGET seconds, random seed.
+  set(ci_runs_inp 4000)
+  set(ci_runs_frd 40000)
+  set(ci_runs_csv_modes 100000)
+  set(ci_runs_aero_csv 8000)
+  set(ci_runs_openfoam 4000)
+  set(ci_runs_pipeline 2000)
+  foreach(t IN LISTS fuzz_targets)
+    if(WVBI_FUZZ_BUDGET STREQUAL "ci")
+      set(budget_${t} ${ci_runs_${t}})
+    elseif(WVBI_FUZZ_BUDGET MATCHES "^[0-9]+s$")
+      set(budget_${t} ${WVBI_FUZZ_BUDGET})
+    else()
+      message(FATAL_ERROR "WVBI_FUZZ_BUDGET must be Ns (seconds) or ci, not '${WVBI_FUZZ_BUDGET}'")
+    endif()
+  endforeach()
+
   add_custom_target(wvbi_fuzz_targets)
   foreach(t IN LISTS fuzz_targets)
     add_executable(fuzz_${t} fuzz_main.cpp)
@@ -61,7 +80,7 @@ if(WVBI_FUZZ)
     endforeach()
     list(APPEND seeds ${kept})
     add_test(NAME fuzz_${t}
-      COMMAND "${S}/scripts/fuzz-run.sh" "$<TARGET_FILE:fuzz_${t}>" ${WVBI_FUZZ_SECONDS}
+      COMMAND "${S}/scripts/fuzz-run.sh" "$<TARGET_FILE:fuzz_${t}>" ${budget_${t}}
               "${CMAKE_CURRENT_BINARY_DIR}/corpus/${t}" ${seeds})
     set_tests_properties(fuzz_${t} PROPERTIES LABELS fuzz TIMEOUT 600)
   endforeach()

@@ -1,14 +1,14 @@
 #pragma once
 // Running the test driver (the wvbi command line plus the echo stage) as a real process, and
 // reading what a run left in its store and lock file.
-#include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include "lock_file_view.hpp"
 #include "run_command.hpp"
+#include "spawn_process.hpp"
 
 #include <array>
 #include <cstdio>
@@ -18,31 +18,17 @@
 #include <string>
 #include <vector>
 
-extern char** environ;
-
 namespace wvbi::test {
-
 
 inline std::string driver() { return WVBI_TEST_DRIVER; }
 
-// Starts the driver in the background (its output to `log`); returns its pid.
+// Starts the driver in the background (its output to `log`, its journal to `journal`); returns
+// its pid.
 inline pid_t spawn_driver(const std::vector<std::string>& args, const std::string& log,
                           const std::string& journal) {
-  std::vector<std::string> argv_s = {driver()};
-  argv_s.insert(argv_s.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : argv_s) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, 1, 2);
-  setenv("WVBI_TEST_JOURNAL", journal.c_str(), 1);
-  pid_t pid = -1;
-  posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
-  unsetenv("WVBI_TEST_JOURNAL");
-  posix_spawn_file_actions_destroy(&fa);
-  return pid;
+  std::vector<std::string> argv = {driver()};
+  argv.insert(argv.end(), args.begin(), args.end());
+  return spawn_logged(argv, log, {"WVBI_TEST_JOURNAL=" + journal});
 }
 
 // text parameter of every complete store entry -> its output SHA-256.
@@ -57,17 +43,6 @@ inline std::map<std::string, std::string> store_entries(const std::filesystem::p
       const YAML::Node n = YAML::LoadFile(m.string());
       out[n["params"]["text"].as<std::string>()] = n["output"]["sha256"].as<std::string>();
     }
-  return out;
-}
-
-// task id -> {key, output sha256} from a lock file.
-inline std::map<std::string, std::pair<std::string, std::string>> lock_outputs(
-    const std::filesystem::path& lock) {
-  std::map<std::string, std::pair<std::string, std::string>> out;
-  const YAML::Node n = YAML::LoadFile(lock.string());
-  for (const auto& kv : n["tasks"])
-    out[kv.first.as<std::string>()] = {kv.second["key"].as<std::string>(),
-                                       kv.second["output"]["sha256"].as<std::string>()};
   return out;
 }
 

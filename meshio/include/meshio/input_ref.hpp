@@ -22,6 +22,11 @@ struct InputRef {
 void parse_input_ref(ConfigReader& top, const std::string& key,
                      const std::filesystem::path& base_dir, InputRef& ref, bool required);
 
+// The same for one `{from: ...}` node `n` (e.g. an element of a list), errors at its own line;
+// `context` names it in messages (`key`, `key[2]`).
+void parse_input_ref_node(const YAML::Node& n, ConfigReader& top, const std::string& context,
+                          const std::filesystem::path& base_dir, InputRef& ref);
+
 // `{from: ...}` as written, for the canonical parameters.
 YAML::Node input_ref_yaml(const InputRef& ref);
 

@@ -7,6 +7,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <any>
 #include <cstdint>
 #include <filesystem>
@@ -59,6 +60,15 @@ inline std::filesystem::path resolve_input(const config::InputRef& ref, const St
     throw std::runtime_error(kind + ": " + key + ".from '" + ref.from +
                              "' is neither a file nor a step of this pipeline");
   return it->second;
+}
+
+// What a `{from: FILE_OR_STEP}` parameter makes the task depend on, for parse(): the step as a
+// reference (once, however many parameters name it), or the file as an input file (hashed).
+inline void add_input_ref(ParsedParams& out, const config::InputRef& ref) {
+  if (ref.from_step &&
+      std::find(out.references.begin(), out.references.end(), ref.from) == out.references.end())
+    out.references.push_back(ref.from);
+  if (!ref.file.empty()) out.input_files.push_back(ref.file);
 }
 
 // Concurrency: the pipeline engine calls run() of one Stage object from several

@@ -67,10 +67,7 @@ class BuffetingStage final : public Stage {
         base_dir.empty() ? std::filesystem::current_path() : std::filesystem::absolute(base_dir);
     buffeting::BuffetingConfig c = buffeting::parse_buffeting_config(params, file, base, diag);
     out.canonical = buffeting::canonical_yaml(c);
-    for (const auto* ref : {&c.modes, &c.wind, &c.aero}) {
-      if (ref->from_step) out.references.push_back(ref->from);
-      if (!ref->file.empty()) out.input_files.push_back(ref->file);
-    }
+    for (const auto* ref : {&c.modes, &c.wind, &c.aero}) add_input_ref(out, *ref);
     out.config = std::move(c);
     return out;
   }

@@ -72,12 +72,7 @@ class ReportStage final : public Stage {
         base_dir.empty() ? std::filesystem::current_path() : std::filesystem::absolute(base_dir);
     report::ReportConfig c = report::parse_report_config(params, file, base, diag);
     out.canonical = report::canonical_yaml(c);
-    for (const report::InputRef* ref : c.all_inputs()) {
-      if (ref->from_step &&
-          std::find(out.references.begin(), out.references.end(), ref->from) == out.references.end())
-        out.references.push_back(ref->from);
-      if (!ref->file.empty()) out.input_files.push_back(ref->file);
-    }
+    for (const report::InputRef* ref : c.all_inputs()) add_input_ref(out, *ref);
     out.config = std::move(c);
     return out;
   }

@@ -66,12 +66,7 @@ class VbiStage final : public Stage {
     std::vector<const vbi::InputRef*> refs = {&c.modes, &c.wind, &c.aero};
     for (const auto& l : c.lanes) refs.push_back(&l.road);
     for (const auto& v : c.vehicles) refs.push_back(&v.vehicle);
-    for (const auto* ref : refs) {
-      if (ref->from_step &&
-          std::find(out.references.begin(), out.references.end(), ref->from) == out.references.end())
-        out.references.push_back(ref->from);
-      if (!ref->file.empty()) out.input_files.push_back(ref->file);
-    }
+    for (const auto* ref : refs) add_input_ref(out, *ref);
     out.config = std::move(c);
     return out;
   }

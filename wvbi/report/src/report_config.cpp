@@ -13,33 +13,6 @@ namespace {
 
 using config::ConfigReader;
 
-void parse_ref_node(const YAML::Node& n, ConfigReader& top, const std::string& context,
-                    const std::filesystem::path& base_dir, InputRef& ref) {
-  if (!n.IsMap()) {
-    top.diagnostics().error(config::location_of(n, top.file()),
-                            fmt::format("{}: expected a mapping {{from: FILE_OR_STEP}}", context));
-    return;
-  }
-  ConfigReader r(n, top.file(), top.diagnostics(), context);
-  ref.from = r.string("from");
-  r.finish();
-  if (ref.from.empty()) return;
-  const std::filesystem::path candidate = base_dir / ref.from;
-  const bool looks_like_file = candidate.extension() == ".h5" || candidate.extension() == ".hdf5";
-  if (std::filesystem::is_regular_file(candidate))
-    ref.file = candidate;
-  else if (looks_like_file)
-    r.error("from", fmt::format("file '{}' does not exist", candidate.string()));
-  else
-    ref.from_step = true;
-}
-
-void parse_ref(ConfigReader& top, const std::string& key, const std::filesystem::path& base_dir,
-               InputRef& ref) {
-  if (!top.has(key)) return;
-  parse_ref_node(top.raw(key), top, key, base_dir, ref);
-}
-
 // A single {from: ...} or a list of them.
 void parse_refs(ConfigReader& top, const std::string& key, const std::filesystem::path& base_dir,
                 std::vector<InputRef>& refs) {
@@ -49,20 +22,14 @@ void parse_refs(ConfigReader& top, const std::string& key, const std::filesystem
     if (n.size() == 0) top.error(key, fmt::format("{}: an empty list (leave the key out instead)", key));
     for (std::size_t i = 0; i < n.size(); ++i) {
       InputRef ref;
-      parse_ref_node(n[i], top, fmt::format("{}[{}]", key, i), base_dir, ref);
+      config::parse_input_ref_node(n[i], top, fmt::format("{}[{}]", key, i), base_dir, ref);
       refs.push_back(ref);
     }
     return;
   }
   InputRef ref;
-  parse_ref_node(n, top, key, base_dir, ref);
+  config::parse_input_ref_node(n, top, key, base_dir, ref);
   refs.push_back(ref);
-}
-
-YAML::Node ref_yaml(const InputRef& x) {
-  YAML::Node m(YAML::NodeType::Map);
-  m["from"] = x.from;
-  return m;
 }
 
 std::optional<long long> node_id(ConfigReader& r, const std::string& key) {
@@ -85,10 +52,10 @@ ReportConfig parse_report_config(const YAML::Node& params, const std::string& fi
   ConfigReader r(params, file, diag, "report");
   c.title = r.string("title", c.title);
   if (c.title.empty()) r.error("title", "report: the title is empty");
-  parse_ref(r, "aggregate", base_dir, c.aggregate);
-  parse_ref(r, "vbi", base_dir, c.vbi);
-  parse_ref(r, "wind", base_dir, c.wind);
-  parse_ref(r, "modal", base_dir, c.modal);
+  config::parse_input_ref(r, "aggregate", base_dir, c.aggregate, false);
+  config::parse_input_ref(r, "vbi", base_dir, c.vbi, false);
+  config::parse_input_ref(r, "wind", base_dir, c.wind, false);
+  config::parse_input_ref(r, "modal", base_dir, c.modal, false);
   parse_refs(r, "buffeting", base_dir, c.buffeting);
   parse_refs(r, "extra_steps", base_dir, c.extra_steps);
   (void)r.raw("vehicle");  // a known key even when absent: a misspelt one gets "did you mean"
@@ -126,12 +93,12 @@ ReportConfig parse_report_config(const YAML::Node& params, const std::string& fi
 YAML::Node canonical_yaml(const ReportConfig& c) {
   YAML::Node n(YAML::NodeType::Map);
   n["title"] = c.title;
-  if (c.aggregate.given()) n["aggregate"] = ref_yaml(c.aggregate);
-  if (c.vbi.given()) n["vbi"] = ref_yaml(c.vbi);
-  if (c.wind.given()) n["wind"] = ref_yaml(c.wind);
-  if (c.modal.given()) n["modal"] = ref_yaml(c.modal);
-  for (const auto& b : c.buffeting) n["buffeting"].push_back(ref_yaml(b));
-  for (const auto& e : c.extra_steps) n["extra_steps"].push_back(ref_yaml(e));
+  if (c.aggregate.given()) n["aggregate"] = config::input_ref_yaml(c.aggregate);
+  if (c.vbi.given()) n["vbi"] = config::input_ref_yaml(c.vbi);
+  if (c.wind.given()) n["wind"] = config::input_ref_yaml(c.wind);
+  if (c.modal.given()) n["modal"] = config::input_ref_yaml(c.modal);
+  for (const auto& b : c.buffeting) n["buffeting"].push_back(config::input_ref_yaml(b));
+  for (const auto& e : c.extra_steps) n["extra_steps"].push_back(config::input_ref_yaml(e));
   n["vehicle"] = c.vehicle.value_or("");
   YAML::Node s(YAML::NodeType::Map);
   s["node"] = c.spectra.node ? std::to_string(*c.spectra.node) : std::string("mid-deck");

@@ -6,23 +6,9 @@
 #include <cctype>
 #include <stdexcept>
 
-namespace wvbi::study {
+#include "meshio/markup_escape.hpp"
 
-std::string escape_html(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+namespace wvbi::study {
 
 namespace {
 
@@ -80,16 +66,16 @@ void check_id(const std::string& id) {
 
 std::string table_html(const HtmlTable& t) {
   std::string h = "<table>\n";
-  if (!t.caption.empty()) h += "<caption>" + escape_html(t.caption) + "</caption>\n";
+  if (!t.caption.empty()) h += "<caption>" + escape_markup(t.caption) + "</caption>\n";
   h += "<thead><tr>";
-  for (const auto& c : t.header) h += "<th>" + escape_html(c) + "</th>";
+  for (const auto& c : t.header) h += "<th>" + escape_markup(c) + "</th>";
   h += "</tr></thead>\n<tbody>\n";
   for (const auto& row : t.rows) {
     if (row.size() != t.header.size())
       throw std::invalid_argument(fmt::format("report: table '{}' has a row of {} cells for {} columns",
                                               t.caption, row.size(), t.header.size()));
     h += "<tr>";
-    for (const auto& c : row) h += "<td>" + escape_html(c) + "</td>";
+    for (const auto& c : row) h += "<td>" + escape_markup(c) + "</td>";
     h += "</tr>\n";
   }
   return h + "</tbody></table>\n";
@@ -112,21 +98,21 @@ nav ul { columns: 2; }
 
 std::string render_html(const HtmlReport& r) {
   std::string h = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
-  h += "<title>" + escape_html(r.title) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n";
-  h += "<h1>" + escape_html(r.title) + "</h1>\n";
-  if (!r.subtitle.empty()) h += "<p class=\"subtitle\">" + escape_html(r.subtitle) + "</p>\n";
+  h += "<title>" + escape_markup(r.title) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n";
+  h += "<h1>" + escape_markup(r.title) + "</h1>\n";
+  if (!r.subtitle.empty()) h += "<p class=\"subtitle\">" + escape_markup(r.subtitle) + "</p>\n";
   h += "<nav><ul>\n";
   for (std::size_t i = 0; i < r.sections.size(); ++i)
-    h += fmt::format("<li><a href=\"#s{}\">{}</a></li>\n", i + 1, escape_html(r.sections[i].title));
+    h += fmt::format("<li><a href=\"#s{}\">{}</a></li>\n", i + 1, escape_markup(r.sections[i].title));
   h += "</ul></nav>\n";
   for (std::size_t i = 0; i < r.sections.size(); ++i) {
     const auto& s = r.sections[i];
-    h += fmt::format("<section id=\"s{}\">\n<h2>{}</h2>\n", i + 1, escape_html(s.title));
-    for (const auto& p : s.paragraphs) h += "<p>" + escape_html(p) + "</p>\n";
+    h += fmt::format("<section id=\"s{}\">\n<h2>{}</h2>\n", i + 1, escape_markup(s.title));
+    for (const auto& p : s.paragraphs) h += "<p>" + escape_markup(p) + "</p>\n";
     for (const auto& f : s.figures) {
       check_id(f.id);
       h += "<figure id=\"" + f.id + "\">\n" + inline_svg(f) + "\n<figcaption>" +
-           escape_html(f.caption) + "</figcaption>\n</figure>\n";
+           escape_markup(f.caption) + "</figcaption>\n</figure>\n";
     }
     for (const auto& t : s.tables) h += table_html(t);
     h += "</section>\n";

@@ -11,18 +11,14 @@
 #include <vector>
 
 #include "meshio/diagnostics.hpp"
+#include "meshio/input_ref.hpp"
 
 namespace wvbi::report {
 
 // An input given as {from: FILE_OR_STEP}: a file (resolved against the configuration's
 // directory) or the output of a pipeline step (one file, or every file of a fan-in
 // {from: STEP, over: VAR}).
-struct InputRef {
-  std::string from;
-  std::filesystem::path file;
-  bool from_step = false;
-  bool given() const { return !from.empty(); }
-};
+using InputRef = config::InputRef;  // meshio/input_ref.hpp
 
 struct SpectraConfig {
   std::optional<long long> node;                 // node id in the wind file; default: mid-deck

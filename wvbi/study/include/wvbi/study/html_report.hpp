@@ -32,9 +32,6 @@ struct HtmlReport {
   std::vector<HtmlSection> sections;
 };
 
-// Escapes &, <, >, " and '.
-std::string escape_html(const std::string& text);
-
 // The page. Throws std::invalid_argument for a table row of the wrong width, a figure whose
 // text holds no <svg element or that carries a <script, or an id that is not [A-Za-z0-9-]+.
 std::string render_html(const HtmlReport& report);
