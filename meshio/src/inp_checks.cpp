@@ -150,7 +150,10 @@ void Reader::finish() {
     }
     for (std::size_t j = 0; j < dep.size(); ++j) {
       const std::int64_t a = dep[j], b = ind.size() == 1 ? ind[0] : ind[j];
-      const bool ok = node_exists(a, m.dependent.where) & node_exists(b, m.independent.where);
+      // Both checked (not &&): each missing node gets its own error.
+      const bool a_ok = node_exists(a, m.dependent.where);
+      const bool b_ok = node_exists(b, m.independent.where);
+      const bool ok = a_ok && b_ok;
       if (ok && a == b) {
         diag.error(m.dependent.where, "an MPC ties node " + std::to_string(a) + " to itself");
         continue;

@@ -373,7 +373,7 @@ RunResult run_coupled(const Scenario& sc, const SolverOptions& opt) {
     record(r, r.s0, t, x_ref);
   };
 
-  res.q_b.row(0) = q.transpose();
+  if (m > 0) res.q_b.row(0) = q.transpose();  // m == 0 (rigid deck): no storage to index
   if (nmon > 0) res.monitor.row(0).noalias() = (phi_mon * q).transpose();
   for (std::size_t v = 0; v < runs.size(); ++v)
     if (runs[v].s0 == 0 && runs[v].s1 >= 0) enter(static_cast<int>(v), runs[v], 0.0);
@@ -577,7 +577,7 @@ RunResult run_coupled(const Scenario& sc, const SolverOptions& opt) {
     qdd = a0 * qn - ahat_b;
     qd = a1 * qn - vhat_b;
     q = qn;
-    res.q_b.row(step) = q.transpose();
+    if (m > 0) res.q_b.row(step) = q.transpose();
     if (nmon > 0) res.monitor.row(step).noalias() = (phi_mon * q).transpose();
   }
   res.loop_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

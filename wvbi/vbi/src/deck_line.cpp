@@ -110,6 +110,9 @@ DeckLine::DeckLine(const modal::ModalBasis& basis, const std::string& node_set) 
 Eigen::MatrixXd DeckLine::shape_table(const modal::ModalBasis& basis) const {
   const Eigen::Index m = static_cast<Eigen::Index>(basis.num_modes_stored());
   Eigen::MatrixXd t(m, kComponents * num_nodes());
+  // No modes (a rigid deck): nothing to copy, and a column of a matrix without storage would
+  // offset a null pointer (UB that UBSan reports).
+  if (m == 0) return t;
   for (int i = 0; i < num_nodes(); ++i) {
     const Eigen::Index c = 6 * node_index_[static_cast<std::size_t>(i)];
     t.col(kComponents * i + kUY) = basis.shapes.col(c + 1);
