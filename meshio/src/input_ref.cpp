@@ -1,5 +1,6 @@
 #include "meshio/input_ref.hpp"
 
+#include "meshio/path_probe.hpp"
 #include <fmt/format.h>
 
 namespace wvbi::config {
@@ -28,8 +29,11 @@ void parse_input_ref_node(const YAML::Node& n, ConfigReader& top, const std::str
   // .bts: a TurbSim wind file (docs/interop.md), read by the consumers of wind fields.
   const bool looks_like_file = candidate.extension() == ".h5" || candidate.extension() == ".hdf5" ||
                                candidate.extension() == ".bts";
-  if (std::filesystem::is_regular_file(candidate))
+  const PathProbe probe = probe_path(candidate);
+  if (probe.is_file())
     ref.file = candidate;
+  else if (probe.kind == PathKind::inaccessible)
+    r.error("from", path_problem(candidate, probe));
   else if (looks_like_file)
     r.error("from", fmt::format("file '{}' does not exist", candidate.string()));
   else

@@ -1,5 +1,5 @@
 wvbi_add_test(test_meshio_foundation LABELS unit
-  SOURCES test_diagnostics.cpp test_progress.cpp
+  SOURCES test_diagnostics.cpp test_progress.cpp test_path_probe.cpp
   LIBS meshio)
 wvbi_add_test(test_meshio_inp LABELS unit
   SOURCES test_inp_reader.cpp test_inp_properties.cpp test_inp_malformed.cpp test_mode_sets.cpp

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "meshio/atomic_file.hpp"
+#include "meshio/path_probe.hpp"
 #include "workflows/pipeline/executor.hpp"
 #include "workflows/pipeline/regress.hpp"
 #include "wvbi/study/aggregate.hpp"
@@ -75,7 +76,7 @@ int regress_results(const RegressRequest& req, const StageRegistry& stages) {
   if (req.baseline.empty()) return 0;  // export only
   if (req.update) {
     std::vector<study::KeyFigure> previous;
-    if (fs::exists(req.baseline)) previous = study::read_baseline(req.baseline.string());
+    if (probe_path(req.baseline).exists()) previous = study::read_baseline(req.baseline.string());
     study::write_baseline(req.baseline.string(), figures, previous);
     std::printf("regress: wrote %zu figures of %s to %s (tolerances of %zu existing figures kept)\n",
                 figures.size(), p.name.c_str(), req.baseline.string().c_str(), previous.size());

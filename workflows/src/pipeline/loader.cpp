@@ -8,6 +8,7 @@
 #include "meshio/input_limits.hpp"
 #include "substitute.hpp"
 #include "meshio/config_reader.hpp"
+#include "meshio/path_probe.hpp"
 
 namespace wvbi::workflows::pipeline {
 
@@ -20,6 +21,7 @@ namespace {
 struct Source {
   YAML::Node root;
   std::string file;
+  fs::path canonical;  // to recognise a fragment included twice
   fs::path dir;
 };
 
@@ -39,16 +41,20 @@ std::string did_you_mean(const std::string& word, const std::vector<std::string>
 void load_sources(const fs::path& file, bool is_main, std::vector<fs::path>& stack,
                   std::vector<std::unique_ptr<Source>>& out, Diagnostics& diag,
                   const SourceLocation& included_from) {
-  const fs::path canon = fs::weakly_canonical(file);
+  // No throwing overloads on a user's path (a name too long must be an error at its line).
+  std::error_code ec;
+  fs::path canon = fs::weakly_canonical(file, ec);
+  if (ec) canon = fs::absolute(file, ec).lexically_normal();
   if (std::find(stack.begin(), stack.end(), canon) != stack.end()) {
     diag.error(included_from, fmt::format("'{}' includes itself (through the chain of includes)",
                                           file.string()));
     return;
   }
   for (const auto& s : out)
-    if (fs::weakly_canonical(s->file) == canon) return;  // included twice: read once
+    if (s->canonical == canon) return;  // included twice: read once
   auto src = std::make_unique<Source>();
   src->file = file.string();
+  src->canonical = canon;
   src->dir = file.parent_path();
   // Stages resolve relative paths against an absolute base directory; for a file named without
   // a directory each of 1,000 tasks asked the kernel for the working directory (getcwd: 6 % of
@@ -83,9 +89,10 @@ void load_sources(const fs::path& file, bool is_main, std::vector<fs::path>& sta
       }
       fs::path p = i.Scalar();
       if (p.is_relative()) p = src->dir / p;
-      if (!fs::exists(p)) {
+      const PathProbe probe = probe_path(p);
+      if (!probe.is_file()) {
         diag.error(location_of(i, src->file),
-                   fmt::format("included file '{}' does not exist", p.string()));
+                   path_problem(p, probe, "included file"));
         continue;
       }
       load_sources(p, false, stack, out, diag, location_of(i, src->file));

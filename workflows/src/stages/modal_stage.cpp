@@ -18,6 +18,7 @@
 #include "modal/zero_modes.hpp"
 #include "workflows/stage.hpp"
 #include "meshio/config_reader.hpp"
+#include "meshio/path_probe.hpp"
 
 namespace wvbi::workflows {
 
@@ -92,7 +93,8 @@ class ModalStage final : public Stage {
     if (!model.empty()) {
       std::filesystem::path p(model);
       c.model = std::filesystem::absolute(p.is_absolute() ? p : base_dir / p).lexically_normal();
-      if (!std::filesystem::exists(c.model)) r.error("model", "model file '" + c.model.string() + "' does not exist");
+      const PathProbe probe = probe_path(c.model);
+      if (!probe.is_file()) r.error("model", path_problem(c.model, probe, "model file"));
     }
     c.fmax_hz = r.optional_number("fmax_hz", config::positive());
     if (r.has("modes")) c.modes = static_cast<int>(r.integer("modes", config::Range{1, 1e7}));
@@ -159,7 +161,7 @@ class ModalStage final : public Stage {
     canon["solver"] = config::name_of(kSolvers, c.solver);
     out.canonical = canon;
     // The deck and every file it *INCLUDEs: editing any of them must re-run the task.
-    if (!c.model.empty() && std::filesystem::exists(c.model)) {
+    if (!c.model.empty() && probe_path(c.model).is_file()) {
       try {
         for (const auto& f : meshio::inp_source_files(c.model.string())) out.input_files.push_back(f);
       } catch (const SourceError& e) {

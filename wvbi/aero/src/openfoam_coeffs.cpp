@@ -2,6 +2,7 @@
 #include "wvbi/aero/openfoam_coeffs.hpp"
 
 #include "meshio/input_limits.hpp"
+#include "meshio/path_probe.hpp"
 
 #include <fmt/format.h>
 
@@ -146,7 +147,7 @@ ForceCoeffHistory read_force_coeffs(const fs::path& case_dir, const std::string&
                                     const SourceLocation& where, Diagnostics& diag) {
   ForceCoeffHistory out;
   const fs::path pp = case_dir / "postProcessing";
-  if (!fs::is_directory(pp)) {
+  if (probe_path(pp).kind != PathKind::directory) {
     diag.error(where, fmt::format("OpenFOAM case '{}' has no postProcessing directory",
                                   case_dir.string()));
     return out;
@@ -165,7 +166,7 @@ ForceCoeffHistory read_force_coeffs(const fs::path& case_dir, const std::string&
     fdir = dirs.front();
   } else {
     fdir = pp / function;
-    if (!fs::is_directory(fdir)) {
+    if (probe_path(fdir).kind != PathKind::directory) {
       diag.error(where, fmt::format("OpenFOAM case '{}' has no postProcessing/{}",
                                     case_dir.string(), function));
       return out;

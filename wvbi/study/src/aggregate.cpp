@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "meshio/config_reader.hpp"
+#include "meshio/path_probe.hpp"
 #include "wvbi/vbi/vbi_h5.hpp"
 
 namespace wvbi::study {
@@ -35,8 +36,11 @@ AggregateConfig parse_aggregate_config(const YAML::Node& params, const std::stri
       }
       std::filesystem::path p = n.as<std::string>();
       if (p.is_relative()) p = base_dir / p;
-      if (!std::filesystem::is_regular_file(p))
+      const PathProbe probe = probe_path(p);
+      if (probe.kind == PathKind::missing)
         diag.error(config::location_of(n, file), "aggregate.runs: no such file: " + p.string());
+      else if (!probe.is_file())
+        diag.error(config::location_of(n, file), "aggregate.runs: " + path_problem(p, probe));
       c.run_files.push_back(p);
     }
   } else {

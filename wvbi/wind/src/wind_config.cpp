@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "meshio/config_reader.hpp"
+#include "meshio/path_probe.hpp"
 
 namespace wvbi::wind {
 
@@ -103,8 +104,11 @@ void parse_points(ConfigReader& top, const std::filesystem::path& base_dir, Poin
   if (p.from.empty()) return;
   const std::filesystem::path candidate = base_dir / p.from;
   const bool looks_like_file = candidate.extension() == ".h5" || candidate.extension() == ".hdf5";
-  if (std::filesystem::is_regular_file(candidate)) {
+  const PathProbe probe = probe_path(candidate);
+  if (probe.is_file()) {
     p.file = candidate;
+  } else if (probe.kind == PathKind::inaccessible) {
+    r.error("from", path_problem(candidate, probe));
   } else if (looks_like_file) {
     r.error("from", fmt::format("file '{}' does not exist", candidate.string()));
   } else {
