@@ -4,6 +4,7 @@
 
 #include "meshio/atomic_file.hpp"
 
+#include <cmath>
 #include <stdexcept>
 #include <vector>
 
@@ -118,6 +119,9 @@ void set_attr(H5::H5Object& obj, const std::string& name, const AttrValue& value
     if (obj.attrExists(name)) obj.removeAttr(name);
     H5::DataSpace scalar(H5S_SCALAR);
     if (const auto* d = std::get_if<double>(&value)) {
+      if (!std::isfinite(*d))
+        throw std::runtime_error(fmt::format("refusing to write the non-finite value {} into "
+                                             "attribute '{}'", *d, name));
       obj.createAttribute(name, H5::PredType::NATIVE_DOUBLE, scalar)
           .write(H5::PredType::NATIVE_DOUBLE, d);
     } else if (const auto* i = std::get_if<std::int64_t>(&value)) {
@@ -164,6 +168,19 @@ std::string attr_string(const H5::H5Object& obj, const std::string& name) {
   });
 }
 
+// Nothing non-finite is written as a result (the brief's rule, enforced here for every dataset
+// and attribute of every format, not per writer): a NaN or an infinity in an output means the
+// computation failed, and the task must fail instead of publishing it.
+static void require_finite(const double* data, std::size_t n, const H5::Group& g,
+                           const std::string& name) {
+  for (std::size_t i = 0; i < n; ++i)
+    if (!std::isfinite(data[i]))
+      throw std::runtime_error(fmt::format(
+          "refusing to write the non-finite value {} at index {} of {} values into dataset '{}' "
+          "of {}: the computation that produced it failed", data[i], i, n, name,
+          g.getFileName()));
+}
+
 static void write_dataset(H5::Group& g, const std::string& name, const H5::PredType& type,
                           const void* data, std::vector<hsize_t> dims, const std::string& units,
                           const Attrs& attrs) {
@@ -183,6 +200,7 @@ static void write_dataset(H5::Group& g, const std::string& name, const H5::PredT
 void write_vector(H5::Group& g, const std::string& name, const Eigen::Ref<const Eigen::VectorXd>& v,
                   const std::string& units, const Attrs& attrs) {
   const Eigen::VectorXd copy = v;  // contiguous
+  require_finite(copy.data(), static_cast<std::size_t>(copy.size()), g, name);
   write_dataset(g, name, H5::PredType::NATIVE_DOUBLE, copy.data(),
                 {static_cast<hsize_t>(copy.size())}, units, attrs);
 }
@@ -194,6 +212,7 @@ void write_ints(H5::Group& g, const std::string& name, const std::vector<std::in
 
 void write_matrix(H5::Group& g, const std::string& name, const RowMatrix& m,
                   const std::string& units, const Attrs& attrs) {
+  require_finite(m.data(), static_cast<std::size_t>(m.size()), g, name);
   write_dataset(g, name, H5::PredType::NATIVE_DOUBLE, m.data(),
                 {static_cast<hsize_t>(m.rows()), static_cast<hsize_t>(m.cols())}, units, attrs);
 }
@@ -201,6 +220,7 @@ void write_matrix(H5::Group& g, const std::string& name, const RowMatrix& m,
 void write_tensor3(H5::Group& g, const std::string& name, const double* data,
                    const std::array<std::size_t, 3>& dims, const std::string& units,
                    const Attrs& attrs) {
+  require_finite(data, dims[0] * dims[1] * dims[2], g, name);
   write_dataset(g, name, H5::PredType::NATIVE_DOUBLE, data,
                 {static_cast<hsize_t>(dims[0]), static_cast<hsize_t>(dims[1]),
                  static_cast<hsize_t>(dims[2])},

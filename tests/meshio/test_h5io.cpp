@@ -1,7 +1,9 @@
 #include <boost/test/unit_test.hpp>
 #include <filesystem>
 #include <fstream>
+#include <cmath>
 #include <iterator>
+#include <limits>
 #include <thread>
 #include <unistd.h>
 
@@ -57,6 +59,39 @@ BOOST_AUTO_TEST_CASE(round_trip_keeps_shapes_values_and_attributes) {
   BOOST_TEST(h5::attr_string(g.openDataSet("phi"), "units") == "m/sqrt(kg)");
   BOOST_TEST(h5::read_ints(root, "node_id")[1] == 20);
   BOOST_TEST(h5::read_strings(root, "sets")[1] == "PIERS");
+  fs::remove(p);
+}
+
+BOOST_AUTO_TEST_CASE(non_finite_values_are_refused_in_every_dataset_and_attribute) {
+  // The one place every format's datasets go through refuses NaN and infinities, so that no
+  // writer can publish a failed computation as a result.
+  const fs::path p = temp_path("nonfinite.h5");
+  auto f = h5::create_file(p.string());
+  H5::Group root = f.openGroup("/");
+  const auto refused = [](auto&& write, const std::string& name) {
+    try {
+      write();
+    } catch (const std::runtime_error& e) {
+      BOOST_TEST_MESSAGE(e.what());
+      return std::string(e.what()).find("'" + name + "'") != std::string::npos &&
+             std::string(e.what()).find("non-finite") != std::string::npos;
+    }
+    return false;
+  };
+  Eigen::VectorXd v = Eigen::VectorXd::Ones(5);
+  v(3) = std::nan("");
+  BOOST_TEST(refused([&] { h5::write_vector(root, "v", v); }, "v"));
+  h5::RowMatrix m = h5::RowMatrix::Zero(2, 2);
+  m(1, 1) = -std::numeric_limits<double>::infinity();
+  BOOST_TEST(refused([&] { h5::write_matrix(root, "m", m); }, "m"));
+  const double t[8] = {0, 1, 2, 3, 4, 5, std::numeric_limits<double>::infinity(), 7};
+  BOOST_TEST(refused([&] { h5::write_tensor3(root, "t", t, {2, 2, 2}); }, "t"));
+  BOOST_TEST(refused([&] { h5::set_attr(root, "a", std::nan("")); }, "a"));
+  BOOST_TEST(!h5::exists(root, "v"));
+  BOOST_TEST(!h5::exists(root, "m"));
+  BOOST_TEST(!h5::exists(root, "t"));
+  v(3) = 0.0;
+  BOOST_CHECK_NO_THROW(h5::write_vector(root, "v", v));  // finite values are written as before
   fs::remove(p);
 }
 

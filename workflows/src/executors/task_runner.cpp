@@ -50,9 +50,11 @@ TaskOutcome execute_task(const Pipeline& p, const Plan& plan, std::size_t i, con
   fs::path staging;
   try {
     detail::TaskLogCapture capture(log);
-    // One task runs in one process at a time; a concurrent run that made it meanwhile wins.
+    // One task runs in one process at a time; a concurrent run that made it meanwhile wins,
+    // whether it still held the claim (we waited) or had already finished and released it
+    // between our plan and our claim (so the store is checked again after every claim).
     const TaskClaim claim(store, tp.key);
-    if (claim.waited() && tp.reason != Reason::Forced && store.check(tp.key).good()) {
+    if (tp.reason != Reason::Forced && store.check(tp.key).good()) {
       outcome.status = Outcome::Cached;
       return outcome;
     }
