@@ -23,7 +23,11 @@ using Eigen::VectorXd;
 Eigenpairs block_lanczos(const ShiftedPencil& pencil, const ShiftedFactor& factor, const BlockSettings& settings,
                          const Eigen::Ref<const MatrixXd>& locked, LanczosWorkspace& workspace) {
   const Index n = pencil.size();
-  const SpMat& M = pencil.M();
+  std::vector<double>& scratch = workspace.scratch;
+  // M X for a vector or a block (column-major, n rows) into Y, sized by the caller.
+  const auto M_times = [&](const auto& X, auto& Y) {
+    pencil.M_times(X.data(), n, Y.data(), n, static_cast<int>(X.cols()), scratch);
+  };
   const Index free_dim = n - locked.cols();
   Eigenpairs out;
   if (free_dim < 1 || settings.needed_in_window < 1) return out;
@@ -46,7 +50,8 @@ Eigenpairs block_lanczos(const ShiftedPencil& pencil, const ShiftedFactor& facto
   const auto deflate = [&](auto&& X) {
     if (locked.cols() == 0) return;
     for (int pass = 0; pass < 2; ++pass) {
-      MX.noalias() = M * X;
+      MX.resize(n, X.cols());
+      M_times(X, MX);
       coef_locked.noalias() = locked.transpose() * MX;
       X.noalias() -= locked * coef_locked;
     }
@@ -55,7 +60,8 @@ Eigenpairs block_lanczos(const ShiftedPencil& pencil, const ShiftedFactor& facto
   const auto fresh = [&](VectorXd& v) {
     VectorXd r(n);
     for (Index i = 0; i < n; ++i) r[i] = uniform(rng);
-    const VectorXd mr = M * r;
+    VectorXd mr(n);
+    M_times(r, mr);
     factor.solve(mr.data(), v.data());
     ++out.operator_applications;
     deflate(v);
@@ -66,7 +72,7 @@ Eigenpairs block_lanczos(const ShiftedPencil& pencil, const ShiftedFactor& facto
     coef.setZero(upto - from);
     if (upto == from) return;
     for (int pass = 0; pass < 2; ++pass) {
-      mw.noalias() = M * v;
+      M_times(v, mw);
       h.noalias() = V.middleCols(from, upto - from).transpose() * mw;
       v.noalias() -= V.middleCols(from, upto - from) * h;
       coef += h;
@@ -85,17 +91,17 @@ Eigenpairs block_lanczos(const ShiftedPencil& pencil, const ShiftedFactor& facto
     Bmat.setZero();
     for (Index c = 0; c < b; ++c) {
       w = W.col(c);
-      mw.noalias() = M * w;
+      M_times(w, mw);
       const double before = std::sqrt(std::max(w.dot(mw), 0.0));
       VectorXd coef, extra;
       orthogonalise(w, k, k + c, coef);
       Bmat.col(c).head(c) = coef;
-      mw.noalias() = M * w;
+      M_times(w, mw);
       double norm = std::sqrt(std::max(w.dot(mw), 0.0));
       if (norm < 0.5 * before && norm > 1e-10 * ref[c]) {
         orthogonalise(w, 0, k + c, extra);
         Bmat.col(c).head(c) += extra.tail(c);
-        mw.noalias() = M * w;
+        M_times(w, mw);
         norm = std::sqrt(std::max(w.dot(mw), 0.0));
       }
       if (norm > 1e-10 * ref[c] && norm > 0) {
@@ -106,7 +112,7 @@ Eigenpairs block_lanczos(const ShiftedPencil& pencil, const ShiftedFactor& facto
       for (int attempt = 0; attempt < 3; ++attempt) {
         fresh(w);
         orthogonalise(w, 0, k + c, coef);
-        mw.noalias() = M * w;
+        M_times(w, mw);
         const double fn = std::sqrt(std::max(w.dot(mw), 0.0));
         if (fn > 0) {
           V.col(k + c) = w / fn;
@@ -121,12 +127,14 @@ Eigenpairs block_lanczos(const ShiftedPencil& pencil, const ShiftedFactor& facto
     MatrixXd R(n, b);
     for (Index c = 0; c < b; ++c)
       for (Index i = 0; i < n; ++i) R(i, c) = uniform(rng);
-    const MatrixXd MR = M * R;
+    MatrixXd MR(n, b);
+    M_times(R, MR);
     factor.solve_block(MR.data(), n, W.data(), n, static_cast<int>(b));
     out.operator_applications += b;
     deflate(W);
     ref.setConstant(1.0);
-    for (Index c = 0; c < b; ++c) ref[c] = std::sqrt(std::max(W.col(c).dot(M * W.col(c)), 0.0));
+    M_times(W, MW);
+    for (Index c = 0; c < b; ++c) ref[c] = std::sqrt(std::max(W.col(c).dot(MW.col(c)), 0.0));
     close_block(0);
   }
 
@@ -134,10 +142,10 @@ Eigenpairs block_lanczos(const ShiftedPencil& pencil, const ShiftedFactor& facto
   std::vector<Index> keep;
   Index k = b;  // basis columns; the current block is V[:, k-b:k]
   for (;;) {
-    MQ.noalias() = M * V.middleCols(k - b, b);
+    pencil.M_times(V.col(k - b).data(), n, MQ.data(), n, static_cast<int>(b), scratch);
     factor.solve_block(MQ.data(), n, W.data(), n, static_cast<int>(b));
     out.operator_applications += b;
-    MW.noalias() = M * W;
+    M_times(W, MW);
     for (Index c = 0; c < b; ++c) ref[c] = std::sqrt(std::max(W.col(c).dot(MW.col(c)), 0.0));
     // Full reorthogonalisation against the whole basis and the locked set together, as block
     // classical Gram–Schmidt passes (GEMM) over their union: at least two, more while a pass
@@ -156,7 +164,7 @@ Eigenpairs block_lanczos(const ShiftedPencil& pencil, const ShiftedFactor& facto
       }
       W.noalias() -= V.leftCols(k) * H2;
       H += H2;
-      MW.noalias() = M * W;
+      M_times(W, MW);
       for (Index c = 0; c < b; ++c) now[c] = std::sqrt(std::max(W.col(c).dot(MW.col(c)), 0.0));
       const bool kept = (now.array() >= std::sqrt(0.5) * last.array()).all();
       last = now;

@@ -16,14 +16,26 @@ namespace {
 // Removes from u its M-components along the columns of X: two passes of classical
 // Gram–Schmidt, which is as stable as modified G–S and runs as GEMV. M u is formed per pass
 // (`mu` is workspace) instead of keeping M X, which would double the memory of X.
-void cgs2(const Eigen::Ref<const Eigen::MatrixXd>& X, const SpMat& M, Eigen::VectorXd& u, Eigen::VectorXd& mu,
-          Eigen::VectorXd& h) {
+void cgs2(const Eigen::Ref<const Eigen::MatrixXd>& X, const ShiftedPencil& pencil, Eigen::VectorXd& u,
+          Eigen::VectorXd& mu, Eigen::VectorXd& h, std::vector<double>& scratch) {
   if (X.cols() == 0) return;
   for (int pass = 0; pass < 2; ++pass) {
-    mu.noalias() = M * u;
+    pencil.M_times(u.data(), u.size(), mu.data(), mu.size(), 1, scratch);
     h.noalias() = X.transpose() * mu;
     u.noalias() -= X * h;
   }
+}
+
+// G = Xᵀ Y for n x m blocks: dot products for a few columns (Eigen's GEMM spends more on
+// packing than on arithmetic when m is small: 0.5 ms for 10 x 10 at 16,000 rows).
+void cross(const Eigen::Ref<const Eigen::MatrixXd>& X, const Eigen::Ref<const Eigen::MatrixXd>& Y,
+           Eigen::Ref<Eigen::MatrixXd> G) {
+  if (X.cols() > 24) {
+    G.noalias() = X.transpose() * Y;
+    return;
+  }
+  for (Eigen::Index b = 0; b < Y.cols(); ++b)
+    for (Eigen::Index a = 0; a < X.cols(); ++a) G(a, b) = X.col(a).dot(Y.col(b));
 }
 
 }  // namespace
@@ -31,8 +43,23 @@ void cgs2(const Eigen::Ref<const Eigen::MatrixXd>& X, const SpMat& M, Eigen::Vec
 int drop_ghosts(const ShiftedPencil& pencil, Eigenpairs& pairs) {
   const Eigen::Index m = pairs.lambda.size();
   if (m == 0) return 0;
-  const Eigen::MatrixXd Mphi = pencil.M() * pairs.phi;
-  Eigen::MatrixXd G = pairs.phi.transpose() * Mphi;
+  const Eigen::Index n = pairs.phi.rows();
+  // M Φ and K Φ a few columns at a time: no n x m temporaries (27 MB each for the 180-span
+  // viaduct's block runs), and nothing kept after the check (it would add to the peak beside
+  // the Krylov bases).
+  constexpr Eigen::Index chunk = 8;
+  struct {
+    Eigen::MatrixXd mx, kx;
+    std::vector<double> scratch;
+  } ws;
+  ws.mx.resize(n, std::min(m, chunk));
+  ws.kx.resize(n, std::min(m, chunk));
+  Eigen::MatrixXd G(m, m);
+  for (Eigen::Index c0 = 0; c0 < m; c0 += chunk) {
+    const Eigen::Index w = std::min(chunk, m - c0);
+    pencil.M_times(pairs.phi.col(c0).data(), n, ws.mx.data(), n, static_cast<int>(w), ws.scratch);
+    cross(pairs.phi, ws.mx.leftCols(w), G.middleCols(c0, w));
+  }
   G = 0.5 * (G + G.transpose()).eval();
   // Rigid-body modes (Kφ ≈ 0, λ ≈ 0) are judged against the stiffness scale: rounding makes
   // ‖Kφ‖ about ε·max K_ii·‖φ‖ there, which no relative test can pass.
@@ -40,17 +67,26 @@ int drop_ghosts(const ShiftedPencil& pencil, Eigenpairs& pairs) {
   const auto good_residual = [&](double res, double norm, double phi_norm) {
     return res <= std::max(1e-6 * norm, 1e-11 * k_scale * phi_norm);
   };
+  // Which of the columns of Y (λ given) have a good true residual.
+  const auto good_pairs = [&](const Eigen::MatrixXd& Y, const Eigen::VectorXd& lambda) {
+    std::vector<Eigen::Index> keep;
+    for (Eigen::Index c0 = 0; c0 < Y.cols(); c0 += chunk) {
+      const Eigen::Index w = std::min(chunk, Y.cols() - c0);
+      pencil.M_times(Y.col(c0).data(), n, ws.mx.data(), n, static_cast<int>(w), ws.scratch);
+      pencil.K_times(Y.col(c0).data(), n, ws.kx.data(), n, static_cast<int>(w), ws.scratch);
+      for (Eigen::Index c = 0; c < w; ++c) {
+        const double l = lambda[c0 + c];
+        const double res = (ws.kx.col(c) - l * ws.mx.col(c)).norm();
+        if (good_residual(res, ws.kx.col(c).norm() + std::abs(l) * ws.mx.col(c).norm(), Y.col(c0 + c).norm()))
+          keep.push_back(c0 + c);
+      }
+    }
+    return keep;
+  };
   if ((G - Eigen::MatrixXd::Identity(m, m)).cwiseAbs().maxCoeff() <= 1e-8) {
     // An orthonormal set: check each pair's true residual (a run whose basis lost
     // orthogonality can also report a mixture of two eigenvectors as converged).
-    const Eigen::MatrixXd Kphi = pencil.K() * pairs.phi;
-    std::vector<Eigen::Index> keep;
-    for (Eigen::Index i = 0; i < m; ++i) {
-      const double l = pairs.lambda[i];
-      const double res = (Kphi.col(i) - l * Mphi.col(i)).norm();
-      if (good_residual(res, Kphi.col(i).norm() + std::abs(l) * Mphi.col(i).norm(), pairs.phi.col(i).norm()))
-        keep.push_back(i);
-    }
+    const std::vector<Eigen::Index> keep = good_pairs(pairs.phi, pairs.lambda);
     if (static_cast<Eigen::Index>(keep.size()) == m) return 0;
     Eigenpairs out;
     out.lambda.resize(static_cast<Eigen::Index>(keep.size()));
@@ -73,17 +109,13 @@ int drop_ghosts(const ShiftedPencil& pencil, Eigenpairs& pairs) {
   for (std::size_t c = 0; c < good.size(); ++c)
     U.col(static_cast<Eigen::Index>(c)) = g.eigenvectors().col(good[c]) / std::sqrt(g.eigenvalues()[good[c]]);
   const Eigen::MatrixXd Q = pairs.phi * U;  // M-orthonormal basis of the well-conditioned span
-  const Eigen::MatrixXd KQ = pencil.K() * Q;
+  Eigen::MatrixXd KQ(n, Q.cols());
+  pencil.K_times(Q.data(), n, KQ.data(), n, static_cast<int>(Q.cols()), ws.scratch);
   Eigen::MatrixXd Kr = Q.transpose() * KQ;
   Kr = 0.5 * (Kr + Kr.transpose()).eval();
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> rr(Kr);
-  const Eigen::MatrixXd Y = Q * rr.eigenvectors(), KY = KQ * rr.eigenvectors(), MY = pencil.M() * Y;
-  std::vector<Eigen::Index> keep;
-  for (Eigen::Index i = 0; i < Y.cols(); ++i) {
-    const double l = rr.eigenvalues()[i];
-    const double res = (KY.col(i) - l * MY.col(i)).norm();
-    if (good_residual(res, KY.col(i).norm() + std::abs(l) * MY.col(i).norm(), Y.col(i).norm())) keep.push_back(i);
-  }
+  const Eigen::MatrixXd Y = Q * rr.eigenvectors();
+  const std::vector<Eigen::Index> keep = good_pairs(Y, rr.eigenvalues());
   Eigenpairs out;
   out.lambda.resize(static_cast<Eigen::Index>(keep.size()));
   out.phi.resize(pairs.phi.rows(), static_cast<Eigen::Index>(keep.size()));
@@ -112,7 +144,10 @@ Eigenpairs lanczos_nearest(const ShiftedPencil& pencil, const ShiftedFactor& fac
                            const LanczosSettings& settings, const Eigen::Ref<const Eigen::MatrixXd>& locked,
                            LanczosWorkspace& workspace) {
   const Eigen::Index n = pencil.size();
-  const SpMat& M = pencil.M();
+  std::vector<double>& scratch = workspace.scratch;
+  const auto M_times = [&](const Eigen::VectorXd& x, Eigen::VectorXd& y) {
+    pencil.M_times(x.data(), n, y.data(), n, 1, scratch);
+  };
   const Eigen::Index free_dim = n - locked.cols();
   const Eigen::Index nev = std::min<Eigen::Index>(settings.nev, free_dim - 1);
   Eigenpairs out;
@@ -136,11 +171,11 @@ Eigenpairs lanczos_nearest(const ShiftedPencil& pencil, const ShiftedFactor& fac
     std::uniform_real_distribution<double> uniform(-0.5, 0.5);
     Eigen::VectorXd r(n);
     for (Eigen::Index i = 0; i < n; ++i) r[i] = uniform(rng);
-    mu.noalias() = M * r;
+    M_times(r, mu);
     factor.solve(mu.data(), u.data());
     ++out.operator_applications;
-    cgs2(locked, M, u, mu, hl);
-    mu.noalias() = M * u;
+    cgs2(locked, pencil, u, mu, hl, scratch);
+    M_times(u, mu);
     const double b = std::sqrt(std::max(u.dot(mu), 0.0));
     if (!(b > 0)) return out;
     V.col(0) = u / b;
@@ -191,20 +226,22 @@ Eigenpairs lanczos_nearest(const ShiftedPencil& pencil, const ShiftedFactor& fac
     // u = C v_j = (K − σM)⁻¹ M v_j, then full M-orthogonalisation against V and the locked set.
     factor.solve(mv.data(), u.data());
     ++out.operator_applications;
-    cgs2(locked, M, u, mu, hl);
+    cgs2(locked, pencil, u, mu, hl, scratch);
     // Three-term recurrence first, then one full Gram–Schmidt pass against all of V, repeated
     // only if it cancelled much (Daniel–Gragg–Kaufman–Stewart test with η = 1/√2): the full
     // pass then only removes rounding-level loss of orthogonality, and one pass suffices.
     double a = mv.dot(u);
-    u.noalias() -= a * V.col(j);
-    if (j > 0) u.noalias() -= beta[j - 1] * V.col(j - 1);
+    if (j > 0)
+      u.noalias() -= a * V.col(j) + beta[j - 1] * V.col(j - 1);
+    else
+      u.noalias() -= a * V.col(j);
     double b = 0;
     for (int pass = 0; pass < 3; ++pass) {
-      mu.noalias() = M * u;
+      M_times(u, mu);
       h.noalias() = V.leftCols(j + 1).transpose() * mu;
       u.noalias() -= V.leftCols(j + 1) * h;
       a += h[j];
-      mu.noalias() = M * u;
+      M_times(u, mu);
       b = std::sqrt(std::max(u.dot(mu), 0.0));
       if (b * b >= h.squaredNorm()) break;  // b ≥ η·sqrt(b² + ‖h‖²)
     }

@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <vector>
 
 #include "eigensolver_ldlt.hpp"
 
@@ -44,6 +45,7 @@ struct LanczosSettings {
 class LanczosWorkspace {
  public:
   double* reserve(std::size_t doubles);  // at least that many; contents undefined
+  std::vector<double> scratch;           // the pencil's block products (ShiftedPencil::M_times)
 
  private:
   std::unique_ptr<double[]> data_;

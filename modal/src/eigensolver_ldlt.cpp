@@ -121,6 +121,7 @@ ShiftedPencil::ShiftedPencil(const SpMat& K, const SpMat& M) : n_(K.rows()) {
     if (used > 0) mean_diagonal_ratio_ = sum / used;
   }
   build_ldl_pattern();
+  find_diagonal_mass();
 }
 
 // The pattern of L (natural order: the pencil is pre-ordered) by the elimination tree, as in
@@ -188,6 +189,7 @@ void ShiftedPencil::build_ldl_pattern() {
   std::fill(flag.begin(), flag.end(), -1);
   std::vector<int> filled(static_cast<std::size_t>(n), 0), stack(static_cast<std::size_t>(n));
   std::size_t r = 0;
+  std::vector<std::pair<int, int>> row;  // (column, slot) of one row, sorted by column
   for (int k = 0; k < n; ++k) {
     int top = n;
     flag[k] = k;
@@ -205,6 +207,15 @@ void ShiftedPencil::build_ldl_pattern() {
       Li_[slot] = k;
       Ri_[r] = i;
       Rslot_[r++] = slot;
+    }
+    // Ascending column order is a topological order too (column i only updates rows > i), and
+    // it puts the entry nearest the diagonal last, which the solves need (sweep()).
+    row.clear();
+    for (std::size_t t = static_cast<std::size_t>(Rp_[k]); t < r; ++t) row.emplace_back(Ri_[t], Rslot_[t]);
+    std::sort(row.begin(), row.end());
+    for (std::size_t t = 0; t < row.size(); ++t) {
+      Ri_[static_cast<std::size_t>(Rp_[k]) + t] = row[t].first;
+      Rslot_[static_cast<std::size_t>(Rp_[k]) + t] = row[t].second;
     }
     Rp_[k + 1] = static_cast<int>(r);
   }
@@ -290,49 +301,73 @@ ShiftedFactor::ShiftedFactor(const ShiftedPencil& pencil, double sigma, bool for
   }
 }
 
-// y ← (L D Lᵀ)⁻¹ y for y n x cols interleaved (row-major); B is the compile-time column count
-// (0: runtime `cols`) so the inner loops vectorise.
+// y ← (L D Lᵀ)⁻¹ y for y n x B interleaved (row-major); B is a compile-time column count so
+// that the inner loops vectorise and the carried values stay in registers.
+//
+// A beam deck's factor has ~2.4 entries per row, and almost every row depends on the one, two
+// or three rows just before it (its node's 6 x 6 block), so a solve is one long dependency
+// chain: its speed is the latency per row, not the arithmetic. Each row's entries are ascending
+// (the pattern's row form; the column form is ascending too, walked backwards), so the entries
+// at distance 1-3 from the diagonal come last; their values (just computed) are carried in
+// registers instead of being reloaded from memory (a store-to-load forward per entry), and the
+// older entries, ready long before, are summed ahead out of order. Per row that leaves one FMA
+// on the critical path: a 16,423-DOF solve took 159 µs, now 90 µs (docs/performance.md).
 template <int B>
-void ShiftedFactor::sweep(double* y, int cols) const {
-  // Each row's (column's) sum is accumulated in registers: y[i] cannot be kept there by the
-  // compiler, which must assume it aliases the y[j] being read.
-  constexpr int R = B > 0 ? B : 1;
-  const int b = B > 0 ? B : cols;
+void ShiftedFactor::sweep(double* y) const {
+  constexpr int R = B;
   const int* Rp = pattern_->Rp.data();
   const int* Ri = pattern_->Ri.data();
   const double* Rx = Rx_.data();
   const int* Lp = pattern_->Lp.data();
   const int* Li = pattern_->Li.data();
   const double* Lx = Lx_.data();
-  if constexpr (B > 0) {
-    for (Eigen::Index i = 0; i < n_; ++i) {  // L z = y, row by row
-      double acc[R];
-      for (int c = 0; c < R; ++c) acc[c] = y[i * R + c];
-      for (int p = Rp[i]; p < Rp[i + 1]; ++p) {
-        const double* yj = y + static_cast<Eigen::Index>(Ri[p]) * R;
-        for (int c = 0; c < R; ++c) acc[c] -= Rx[p] * yj[c];
-      }
-      for (int c = 0; c < R; ++c) y[i * R + c] = acc[c];
+  const auto n = static_cast<int>(n_);
+  // y of the last three rows (forward) or columns (backward), in registers.
+  double p1[R], p2[R], p3[R];
+  for (int c = 0; c < R; ++c) p1[c] = p2[c] = p3[c] = 0;
+  for (int i = 0; i < n; ++i) {  // L z = y, row by row
+    int p = Rp[i], e = Rp[i + 1];
+    double c1 = 0, c2 = 0, c3 = 0;
+    if (e > p && Ri[e - 1] == i - 1) c1 = Rx[--e];
+    if (e > p && Ri[e - 1] == i - 2) c2 = Rx[--e];
+    if (e > p && Ri[e - 1] == i - 3) c3 = Rx[--e];
+    double acc[R];
+    for (int c = 0; c < R; ++c) acc[c] = y[static_cast<Eigen::Index>(i) * R + c];
+    for (; p < e; ++p) {
+      const double* yj = y + static_cast<Eigen::Index>(Ri[p]) * R;
+      for (int c = 0; c < R; ++c) acc[c] -= Rx[p] * yj[c];
     }
-    for (Eigen::Index j = n_ - 1; j >= 0; --j) {  // Lᵀ x = D⁻¹ z, column by column
-      double acc[R];
-      const double inv = inv_d_[static_cast<std::size_t>(j)];
-      for (int c = 0; c < R; ++c) acc[c] = y[j * R + c] * inv;
-      for (int p = Lp[j]; p < Lp[j + 1]; ++p) {
-        const double* yi = y + static_cast<Eigen::Index>(Li[p]) * R;
-        for (int c = 0; c < R; ++c) acc[c] -= Lx[p] * yi[c];
-      }
-      for (int c = 0; c < R; ++c) y[j * R + c] = acc[c];
+    for (int c = 0; c < R; ++c) {
+      acc[c] -= c3 * p3[c];
+      acc[c] -= c2 * p2[c];
+      acc[c] -= c1 * p1[c];
+      p3[c] = p2[c];
+      p2[c] = p1[c];
+      y[static_cast<Eigen::Index>(i) * R + c] = p1[c] = acc[c];
     }
-  } else {
-    for (Eigen::Index i = 0; i < n_; ++i)
-      for (int p = Rp[i]; p < Rp[i + 1]; ++p)
-        for (int c = 0; c < b; ++c) y[i * b + c] -= Rx[p] * y[static_cast<Eigen::Index>(Ri[p]) * b + c];
-    for (Eigen::Index j = n_ - 1; j >= 0; --j) {
-      const double inv = inv_d_[static_cast<std::size_t>(j)];
-      for (int c = 0; c < b; ++c) y[j * b + c] *= inv;
-      for (int p = Lp[j]; p < Lp[j + 1]; ++p)
-        for (int c = 0; c < b; ++c) y[j * b + c] -= Lx[p] * y[static_cast<Eigen::Index>(Li[p]) * b + c];
+  }
+  for (int c = 0; c < R; ++c) p1[c] = p2[c] = p3[c] = 0;
+  for (int j = n - 1; j >= 0; --j) {  // Lᵀ x = D⁻¹ z, column by column
+    int p = Lp[j];
+    const int e = Lp[j + 1];
+    double c1 = 0, c2 = 0, c3 = 0;
+    if (e > p && Li[p] == j + 1) c1 = Lx[p++];
+    if (e > p && Li[p] == j + 2) c2 = Lx[p++];
+    if (e > p && Li[p] == j + 3) c3 = Lx[p++];
+    const double inv = inv_d_[static_cast<std::size_t>(j)];
+    double acc[R];
+    for (int c = 0; c < R; ++c) acc[c] = y[static_cast<Eigen::Index>(j) * R + c] * inv;
+    for (int q = e - 1; q >= p; --q) {
+      const double* yi = y + static_cast<Eigen::Index>(Li[q]) * R;
+      for (int c = 0; c < R; ++c) acc[c] -= Lx[q] * yi[c];
+    }
+    for (int c = 0; c < R; ++c) {
+      acc[c] -= c3 * p3[c];
+      acc[c] -= c2 * p2[c];
+      acc[c] -= c1 * p1[c];
+      p3[c] = p2[c];
+      p2[c] = p1[c];
+      y[static_cast<Eigen::Index>(j) * R + c] = p1[c] = acc[c];
     }
   }
 }
@@ -340,24 +375,35 @@ void ShiftedFactor::sweep(double* y, int cols) const {
 void ShiftedFactor::solve_block(const double* X, Eigen::Index ldx, double* Y, Eigen::Index ldy, int cols) const {
   if (cols <= 0) return;
   if (inv_d_.empty()) throw std::logic_error("eigensolver: solve with a singular factorisation");
-  const auto b = static_cast<Eigen::Index>(cols);
   if (cols == 1) {
     if (Y != X) std::copy(X, X + n_, Y);
-    sweep<1>(Y, 1);
+    sweep<1>(Y);
     return;
   }
-  work_.resize(static_cast<std::size_t>(n_ * b));
-  double* w = work_.data();
-  for (Eigen::Index k = 0; k < n_; ++k)
-    for (Eigen::Index c = 0; c < b; ++c) w[k * b + c] = X[c * ldx + k];
-  switch (cols) {
-    case 2: sweep<2>(w, cols); break;
-    case 4: sweep<4>(w, cols); break;
-    case 8: sweep<8>(w, cols); break;
-    default: sweep<0>(w, cols); break;
+  // Chunks of 8, 4, 2 and 1 columns, each interleaved and swept with registers for all its
+  // columns (a sweep is latency-bound: eight columns cost about twice one).
+  for (int c0 = 0; c0 < cols;) {
+    const int w = cols - c0 >= 8 ? 8 : cols - c0 >= 4 ? 4 : cols - c0 >= 2 ? 2 : 1;
+    const double* x = X + static_cast<Eigen::Index>(c0) * ldx;
+    double* y = Y + static_cast<Eigen::Index>(c0) * ldy;
+    if (w == 1) {
+      if (y != x) std::copy(x, x + n_, y);
+      sweep<1>(y);
+    } else {
+      work_.resize(static_cast<std::size_t>(n_ * w));
+      double* t = work_.data();
+      for (Eigen::Index k = 0; k < n_; ++k)
+        for (int c = 0; c < w; ++c) t[k * w + c] = x[c * ldx + k];
+      switch (w) {
+        case 2: sweep<2>(t); break;
+        case 4: sweep<4>(t); break;
+        default: sweep<8>(t); break;
+      }
+      for (Eigen::Index k = 0; k < n_; ++k)
+        for (int c = 0; c < w; ++c) y[c * ldy + k] = t[k * w + c];
+    }
+    c0 += w;
   }
-  for (Eigen::Index k = 0; k < n_; ++k)
-    for (Eigen::Index c = 0; c < b; ++c) Y[c * ldy + k] = w[k * b + c];
 }
 
 void ShiftedFactor::solve(const double* x, double* y) const { solve_block(x, 0, y, 0, 1); }

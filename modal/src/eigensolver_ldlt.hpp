@@ -64,6 +64,16 @@ class ShiftedPencil {
   double diagonal_scale() const;
   // The same, empty if M has no positive diagonal entry (computed once, at construction).
   const std::optional<double>& mean_diagonal_ratio() const { return mean_diagonal_ratio_; }
+  // Y = M X and Y = K X for `cols` column-major columns (leading dimensions ldx, ldy; X and Y
+  // must not overlap), row by row with 8 columns interleaved (eigensolver_products.cpp): several
+  // times faster than Eigen's sparse-dense product, and a diagonal M is a scaling. Each
+  // column's sums are the same whatever `cols`. `scratch`: the caller's reusable buffer.
+  void M_times(const double* X, Eigen::Index ldx, double* Y, Eigen::Index ldy, int cols,
+               std::vector<double>& scratch) const;
+  void K_times(const double* X, Eigen::Index ldx, double* Y, Eigen::Index ldy, int cols,
+               std::vector<double>& scratch) const;
+  // M's diagonal if M is diagonal (lumped masses), else empty.
+  const Eigen::VectorXd& M_diagonal() const { return m_diagonal_; }
 
  private:
   Eigen::Index n_ = 0;
@@ -73,7 +83,11 @@ class ShiftedPencil {
   std::vector<int> perm_;
   std::optional<double> mean_diagonal_ratio_;
   LdlPattern ldl_;
+  Eigen::VectorXd m_diagonal_;
   void build_ldl_pattern();
+  void find_diagonal_mass();
+  static void times(const SpMat& A, const double* X, Eigen::Index ldx, double* Y, Eigen::Index ldy, int cols,
+                    std::vector<double>& scratch);
 };
 
 struct Inertia {
@@ -104,7 +118,7 @@ class ShiftedFactor {
 
  private:
   template <int B>
-  void sweep(double* y, int cols) const;
+  void sweep(double* y) const;
 
   Eigen::Index n_ = 0;
   double sigma_ = 0;

@@ -97,21 +97,39 @@ FinalCheck finalize_modes(const ShiftedPencil& pencil, Eigenpairs& modes, int th
     G.col(k) *= s;
   }
   check.orthonormality_error = (G - Eigen::MatrixXd::Identity(m, m)).cwiseAbs().maxCoeff();
-  // Residuals column by column into reused vectors (no n x m temporaries); M φ of the column
-  // before its scaling, then scaled, as the whole-matrix version computed it.
+  // Residuals 4 columns at a time (fixed chunks, so each column's arithmetic is the same for any
+  // thread count) into per-chunk blocks; M φ of the column before its scaling, then scaled, as
+  // the whole-matrix version computed it.
   const double k_scale = K.diagonal().cwiseAbs().maxCoeff();
+  const Eigen::Index n = modes.phi.rows();
+  constexpr Eigen::Index chunk = 4;  // (4 x 4 n doubles of scratch per worker beside the modes)
+  const auto chunks = static_cast<std::size_t>((m + chunk - 1) / chunk);
   std::vector<double> residual(static_cast<std::size_t>(m));
-  parallel_for(static_cast<std::size_t>(m), threads, [&](std::size_t c) {
-    const auto k = static_cast<Eigen::Index>(c);
-    Eigen::VectorXd mphi = M * modes.phi.col(k);
-    mphi *= scale[k];
-    modes.phi.col(k) *= scale[k];
-    const Eigen::VectorXd kphi = K * modes.phi.col(k);
-    const double r = (kphi - modes.lambda[k] * mphi).norm();
-    const double norm = kphi.norm() + std::abs(modes.lambda[k]) * mphi.norm();
-    // Rigid-body modes have Kφ ≈ 0: judge them against the stiffness scale instead.
-    const double floor = 1e-12 * k_scale * modes.phi.col(k).norm();
-    residual[c] = r / std::max(norm, floor);
+  struct Scratch {
+    Eigen::MatrixXd mphi, kphi;
+    std::vector<double> products;
+  };
+  std::vector<Scratch> scratch(parallel_workers(chunks, threads));
+  parallel_for(chunks, threads, [&](std::size_t q, std::size_t worker) {
+    const Eigen::Index c0 = static_cast<Eigen::Index>(q) * chunk, w = std::min(chunk, m - c0);
+    Eigen::MatrixXd& mphi = scratch[worker].mphi;
+    Eigen::MatrixXd& kphi = scratch[worker].kphi;
+    mphi.resize(n, w);
+    kphi.resize(n, w);
+    pencil.M_times(modes.phi.col(c0).data(), n, mphi.data(), n, static_cast<int>(w), scratch[worker].products);
+    for (Eigen::Index c = 0; c < w; ++c) {
+      mphi.col(c) *= scale[c0 + c];
+      modes.phi.col(c0 + c) *= scale[c0 + c];
+    }
+    pencil.K_times(modes.phi.col(c0).data(), n, kphi.data(), n, static_cast<int>(w), scratch[worker].products);
+    for (Eigen::Index c = 0; c < w; ++c) {
+      const Eigen::Index k = c0 + c;
+      const double r = (kphi.col(c) - modes.lambda[k] * mphi.col(c)).norm();
+      const double norm = kphi.col(c).norm() + std::abs(modes.lambda[k]) * mphi.col(c).norm();
+      // Rigid-body modes have Kφ ≈ 0: judge them against the stiffness scale instead.
+      const double floor = 1e-12 * k_scale * modes.phi.col(k).norm();
+      residual[static_cast<std::size_t>(k)] = r / std::max(norm, floor);
+    }
   });
   for (double r : residual) check.max_relative_residual = std::max(check.max_relative_residual, r);
   return check;
