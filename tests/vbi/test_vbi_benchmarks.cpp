@@ -125,3 +125,26 @@ BOOST_AUTO_TEST_CASE(static_wheel_loads_on_a_rigid_deck_follow_the_lever_rule) {
     BOOST_TEST(err < 1e-9);
   }
 }
+
+BOOST_AUTO_TEST_CASE(a_run_too_long_for_memory_or_an_int_is_refused_with_its_figure) {
+  // issue 10: refused up front with the figure, never an int wrapped around or std::bad_alloc.
+  BeamSpec s;
+  s.vertical_modes = 2;
+  s.L = 40;
+  const modal::ModalBasis basis = vbi::test::ss_beam_basis(s);
+  vbi::Scenario sc = vbi::test::one_lane(basis, 0.73);
+  sc.vehicles.push_back({vbi::test::truck13(false), 0, -64.4 / 3.6, 0});
+  const auto message = [&](double dt) {
+    vbi::SolverOptions opt;
+    opt.dt_s = dt;
+    try {
+      (void)vbi::run_coupled(sc, opt);
+    } catch (const std::exception& e) {
+      BOOST_TEST_MESSAGE("dt = " << dt << " s: " << e.what());
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  BOOST_TEST(message(1e-12).find("at most 1e+09 steps") != std::string::npos);
+  BOOST_TEST(message(3e-9).find("of memory, more than the") != std::string::npos);
+}

@@ -11,6 +11,7 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "meshio/memory_budget.hpp"
 #include "modal/modal_basis.hpp"
 #include "wvbi/buffeting/deck_wind_loads.hpp"
 #include "wvbi/wind/wind_h5.hpp"
@@ -105,6 +106,14 @@ BuffetingResult run_buffeting(const BuffetingConfig& c, const modal::ModalBasis&
                                   c.forces.force_scale);
   r.deck_U_y = aero.U_y;
   r.Q_mean = modal_mean_force(aero, deck_shapes(basis, line), line);
+  // Up-front memory estimate (issue 10): the modal force history Q and q, q̇, q̈ (m × steps
+  // doubles each), as much again for the in-memory HDF5 image the writer builds; the monitors
+  // and envelopes are small beside them. Refused with the figure before anything is allocated.
+  const double steps = static_cast<double>(wind.t.size());
+  meshio::require_memory(2.0 * 4.0 * static_cast<double>(m) * steps * sizeof(double),
+                         fmt::format("this buffeting run ({} modes x {} time steps)", m, wind.t.size()),
+                         "use fewer modes (fmax_hz of the modal step) or a shorter or coarser wind "
+                         "record (duration_s, dt_s of the wind step)");
   ModalWindLoads loads = compute_modal_wind_loads(basis, line, wind, c.forces, threads);
   r.C_ae = loads.C_ae;
   r.K_ae = loads.K_ae;

@@ -30,6 +30,7 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "meshio/memory_budget.hpp"
 #include "small_lu.hpp"
 #include "stencil_sums.hpp"
 
@@ -145,6 +146,16 @@ RunResult run_coupled(const Scenario& sc, const SolverOptions& opt) {
 
   // Vehicles: timeline, contacts, condensed blocks.
   std::vector<VehicleRun> runs(sc.vehicles.size());
+  // A step index from a time / dt in double: a tiny dt or a very slow vehicle must be refused
+  // with the figure, not wrap an int.
+  auto step_index = [&](double steps_d, const std::string& what) {
+    constexpr double kMaxSteps = 1.0e9;
+    if (!(steps_d >= 0 && steps_d < kMaxSteps))
+      throw std::invalid_argument(fmt::format(
+          "vbi: {} falls at step {:.3g} of dt = {:.3g} s; at most {:.0e} steps (coarsen dt_s, or check "
+          "the vehicle speed and entry time)", what, steps_d, dt, kMaxSteps));
+    return static_cast<int>(steps_d);
+  };
   int last_step = 0;
   std::size_t total_contacts = 0;
   for (std::size_t v = 0; v < sc.vehicles.size(); ++v) {
@@ -171,8 +182,9 @@ RunResult run_coupled(const Scenario& sc, const SolverOptions& opt) {
     r.x_entry_ref = near_edge - r.dir * (sc.approach_length_m + xmax);
     const double exit_ref = far_edge + r.dir * (sc.approach_length_m - xmin);  // rear wheel at the slab's end
     r.t_entry = p.entry_time_s;
-    r.s0 = static_cast<int>(std::ceil(p.entry_time_s / dt - 1e-9));
-    r.s1 = static_cast<int>(std::floor((p.entry_time_s + std::abs(exit_ref - r.x_entry_ref) / std::abs(p.speed_mps)) / dt + 1e-9));
+    r.s0 = step_index(std::ceil(p.entry_time_s / dt - 1e-9), fmt::format("vehicle {}'s entry", v));
+    r.s1 = step_index(std::floor((p.entry_time_s + std::abs(exit_ref - r.x_entry_ref) / std::abs(p.speed_mps)) / dt + 1e-9),
+                      fmt::format("vehicle {}'s exit", v));
     last_step = std::max(last_step, r.s1);
     // Wheel travel for the road check.
     const double xa = std::min(r.x_entry_ref, exit_ref) + std::min(r.dir * xmin, r.dir * xmax);
@@ -233,10 +245,25 @@ RunResult run_coupled(const Scenario& sc, const SolverOptions& opt) {
     r.Hbar.setZero(nc, nc);
   }
 
-  const int steps = opt.end_time_s > 0 ? static_cast<int>(std::floor(opt.end_time_s / dt + 1e-9)) + 1 : last_step + 1;
+  const int steps = opt.end_time_s > 0 ? step_index(std::floor(opt.end_time_s / dt + 1e-9), "the end time") + 1
+                                        : last_step + 1;
   if (dw && (static_cast<double>(dw->Q.cols() - 1) * dw->dt_s < (steps - 1) * dt - 1e-9))
     throw std::invalid_argument(fmt::format("vbi: the deck wind covers {:.6g} s, the run needs {:.6g} s",
                                             static_cast<double>(dw->Q.cols() - 1) * dw->dt_s, (steps - 1) * dt));
+
+  // Up-front memory estimate (issue 10): the deck's modal and monitor histories and every
+  // vehicle's histories (doubles), as much again for the in-memory HDF5 image of the writer.
+  {
+    double per_step = 1.0 + static_cast<double>(m) + 6.0 * static_cast<double>(sc.monitor_nodes.size());
+    double vehicle_values = 0;
+    for (const VehicleRun& r : runs)
+      vehicle_values += static_cast<double>(std::max(0, std::min(r.s1, steps - 1) - r.s0 + 1)) *
+                        (static_cast<double>(r.pass->model.num_dofs() + 2 * r.pass->model.wheels.size()) + 13.0);
+    meshio::require_memory(2.0 * sizeof(double) * (per_step * steps + vehicle_values),
+                           fmt::format("this crossing ({} steps of {:.3g} s, {} modes, {} vehicles)", steps, dt, m,
+                                       runs.size()),
+                           "coarsen dt_s, shorten end_time_s or monitor fewer nodes");
+  }
 
   RunResult res;
   res.dt_s = dt;
