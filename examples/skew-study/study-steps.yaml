@@ -109,8 +109,8 @@ steps:
     vehicles:
       - {vehicle: {from: truck}, lane: upwind, speed_kmh: $speed_kmh}
   # Fig. 14: the bridge without vehicle under every record at beta = 45, 90, 135 deg (the winds
-  # are the study's: same task keys as wind[beta_deg=...,record=...]; see docs/study.md for the
-  # engine computing such twins again within one run).
+  # are the study's: same task keys as wind[beta_deg=...,record=...], computed once per run;
+  # docs/study.md).
   wind45: {kind: wind, points: {from: bridge, set: WIND_POINTS}, beta_deg: 45, record: $record}
   wind90: {kind: wind, points: {from: bridge, set: WIND_POINTS}, beta_deg: 90, record: $record}
   wind135: {kind: wind, points: {from: bridge, set: WIND_POINTS}, beta_deg: 135, record: $record}

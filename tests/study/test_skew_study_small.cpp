@@ -8,6 +8,7 @@
 #include <boost/test/unit_test.hpp>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <iterator>
 #include <string>
 
@@ -59,6 +60,23 @@ BOOST_AUTO_TEST_CASE(small_study_runs_and_matches_its_baseline,
   int rows = 0;
   while (std::getline(csv, line)) ++rows;
   BOOST_TEST(rows == 4);  // header + 45, 90, 135 deg
+
+  // Those twins are computed once in the run (issue 15): their steps ran nothing, each task took
+  // the entry of its first copy.
+  for (const char* step : {"sample_wind", "sample_road", "wind45", "wind90", "wind135"}) {
+    std::istringstream rows(run.out);
+    bool found = false;
+    for (std::string row; std::getline(rows, row);) {
+      std::istringstream f(row);
+      std::string name, kind;
+      std::size_t tasks = 0, ran = 1, cached = 0;
+      if (!(f >> name >> kind >> tasks >> ran >> cached) || name != step) continue;
+      found = true;
+      BOOST_TEST(ran == 0u, step);
+      BOOST_TEST(cached == tasks, step);
+    }
+    BOOST_TEST(found, step);
+  }
 
   // The report's sample wind and road and the Fig. 14 winds are the study's own tasks written
   // out (same keys); the sample crossing names other steps in its parameters, so its key differs

@@ -3,6 +3,8 @@
 #include <boost/test/unit_test.hpp>
 
 #include <memory>
+#include <set>
+#include <sstream>
 
 #include "pipeline_fixture.hpp"
 #include "workflows/pipeline/canonical.hpp"
@@ -270,6 +272,60 @@ steps:
   BOOST_TEST(m.find("over: 'recrd' is not a matrix variable (did you mean 'record'?)") != std::string::npos);
   BOOST_TEST(m.find("over: step 'base' does not vary over 'record'") != std::string::npos);
   BOOST_TEST(m.find("step 'c' uses $record and gathers step 'wind' over it") != std::string::npos);
+}
+
+// Two tasks of one run with the same key (the same work under another step name) are computed
+// once, whether the twin would start after the first finished (-j 1) or beside it (-j 2), and
+// also when forced; the twin's dependents read the first's entry.
+BOOST_AUTO_TEST_CASE(tasks_with_the_same_key_are_computed_once) {
+  const char* text = R"(pipeline: twins
+seed: 1
+matrix: {record: [0, 1]}
+steps:
+  wind: {kind: echo, text: "w-$record", sleep_s: 0.05}
+  sample: {kind: echo, text: w-0, sleep_s: 0.05}
+  copy: {kind: echo, text: w-1, sleep_s: 0.05}
+  use: {kind: echo, text: use, inputs: [{from: sample}]}
+)";
+  auto lines = [](const std::filesystem::path& journal) {
+    std::multiset<std::string> out;
+    std::istringstream in(slurp(journal));
+    for (std::string l; std::getline(in, l);) out.insert(l);
+    return out;
+  };
+  for (int jobs : {1, 2}) {
+    Scratch s;
+    const auto journal = s.dir / "journal";
+    setenv("WVBI_TEST_JOURNAL", journal.c_str(), 1);
+    const auto f = s.write("p.yaml", text);
+    Loaded l(f);
+    BOOST_TEST(l.plan.tasks[2].key == l.plan.tasks[0].key);  // sample = wind[record=0]
+    BOOST_TEST(l.plan.tasks[3].key == l.plan.tasks[1].key);  // copy = wind[record=1]
+    BOOST_TEST(l.plan.to_run() == 5u);
+    const RunReport r = run(l, jobs);
+    BOOST_TEST(r.ok());
+    BOOST_TEST(r.count(Outcome::Ran) == 3u, "jobs " << jobs);     // wind x 2, use
+    BOOST_TEST(r.count(Outcome::Cached) == 2u, "jobs " << jobs);  // sample, copy
+    BOOST_TEST((r.tasks[2].status == Outcome::Cached));
+    const auto ran = lines(journal);
+    BOOST_TEST(ran.count("w-0") == 1u, "jobs " << jobs);
+    BOOST_TEST(ran.count("w-1") == 1u, "jobs " << jobs);
+    BOOST_TEST(ran.count("use") == 1u);
+    Loaded again(f);
+    BOOST_TEST(again.plan.to_run() == 0u);
+    BOOST_TEST(again.lock.tasks().size() == 5u);  // the twins have their own lock entries
+    BOOST_TEST(again.lock.tasks().at("sample")["step"].as<std::string>() == "sample");
+    // Forced: the first twin runs again, its twin still reuses it.
+    std::filesystem::remove(journal);
+    Loaded forced(f, {"wind", "sample"});
+    const RunReport fr = run(forced, jobs);
+    BOOST_TEST(fr.ok());
+    BOOST_TEST(fr.count(Outcome::Ran) == 2u, "jobs " << jobs);  // wind x 2
+    const auto reran = lines(journal);
+    BOOST_TEST(reran.count("w-0") == 1u, "jobs " << jobs);
+    BOOST_TEST(reran.count("w-1") == 1u, "jobs " << jobs);
+    unsetenv("WVBI_TEST_JOURNAL");
+  }
 }
 
 // make_plan writes each key's canonical text directly (no YAML node per task); it must be

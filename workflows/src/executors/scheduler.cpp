@@ -4,6 +4,8 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <map>
+#include <string_view>
 #include <cstdio>
 
 #include "meshio/logging.hpp"
@@ -12,8 +14,10 @@
 namespace wvbi::workflows::pipeline::detail {
 
 Scheduler::Scheduler(const Pipeline& p, const Plan& plan, bool keep_going)
-    : dependents_(p.tasks.size()), pending_(p.tasks.size(), 0), keep_going_(keep_going) {
+    : dependents_(p.tasks.size()), pending_(p.tasks.size(), 0), twin_of_(p.tasks.size(), kNone),
+      keep_going_(keep_going) {
   report_.tasks.resize(p.tasks.size());
+  std::map<std::string_view, std::size_t> first_with_key;
   for (std::size_t i = 0; i < p.tasks.size(); ++i) {
     if (!plan.tasks[i].runs()) {
       report_.tasks[i].status = Outcome::Cached;
@@ -23,6 +27,13 @@ Scheduler::Scheduler(const Pipeline& p, const Plan& plan, bool keep_going)
     for (std::size_t d : p.tasks[i].deps) {
       if (!plan.tasks[d].runs()) continue;
       dependents_[d].push_back(i);
+      ++pending_[i];
+    }
+    // A twin depends on its first: it is released (as cached) when the entry exists.
+    const auto [first, inserted] = first_with_key.emplace(plan.tasks[i].key, i);
+    if (!inserted) {
+      twin_of_[i] = first->second;
+      dependents_[first->second].push_back(i);
       ++pending_[i];
     }
     if (pending_[i] == 0) ready_.insert(i);
@@ -55,8 +66,21 @@ void Scheduler::finished(std::size_t task, TaskOutcome outcome) {
     if (!keep_going_) stopped_ = true;
     return;
   }
-  for (std::size_t d : dependents_[task])
-    if (--pending_[d] == 0 && report_.tasks[d].status != Outcome::Skipped) ready_.insert(d);
+  release_dependents(task);
+}
+
+void Scheduler::release_dependents(std::size_t task) {
+  for (std::size_t d : dependents_[task]) {
+    if (--pending_[d] != 0 || report_.tasks[d].status == Outcome::Skipped) continue;
+    if (twin_of_[d] == kNone) {
+      ready_.insert(d);
+      continue;
+    }
+    // Its first twin succeeded (a failure skips the twin) and made the entry: nothing to run.
+    ++finished_;
+    report_.tasks[d].status = Outcome::Cached;
+    release_dependents(d);
+  }
 }
 
 static double now_s() {

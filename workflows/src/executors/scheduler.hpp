@@ -1,6 +1,9 @@
 #pragma once
 // Which task may start next: the dependency bookkeeping shared by the local and MPI executors.
 // Not thread-safe (callers hold their own lock). Ready tasks start in task order.
+// Tasks of one run with the same key (identical work under different step names or matrix
+// labels) are computed once: a later twin waits for the first and then takes its store entry
+// (reported cached); it never starts.
 #include <optional>
 #include <set>
 #include <string>
@@ -25,9 +28,13 @@ class Scheduler {
 
  private:
   void skip_dependents(std::size_t task);
+  void release_dependents(std::size_t task);
+
+  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
 
   std::vector<std::vector<std::size_t>> dependents_;
   std::vector<std::size_t> pending_;  // unfinished dependencies per task
+  std::vector<std::size_t> twin_of_;  // the first task of the run with the same key, or kNone
   std::set<std::size_t> ready_;
   RunReport report_;
   bool keep_going_;
