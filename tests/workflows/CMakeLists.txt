@@ -7,6 +7,7 @@ target_link_libraries(wvbi_test_stages PUBLIC workflows)
 wvbi_target_defaults(wvbi_test_stages)
 wvbi_add_test(test_pipeline LABELS unit
   SOURCES test_pipeline_load.cpp test_pipeline_run.cpp test_pipeline_dag.cpp test_stage_registry.cpp
+    test_plan_cache.cpp
   LIBS wvbi_test_stages)
 # The wvbi command line plus the echo stage, for tests that need real processes.
 add_executable(wvbi_test_driver pipeline_driver.cpp)

@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include "echo_journal.hpp"
 #include "pipeline_fixture.hpp"
 #include "workflows/pipeline/canonical.hpp"
 #include "workflows/pipeline/executor.hpp"
@@ -287,12 +288,6 @@ steps:
   copy: {kind: echo, text: w-1, sleep_s: 0.05}
   use: {kind: echo, text: use, inputs: [{from: sample}]}
 )";
-  auto lines = [](const std::filesystem::path& journal) {
-    std::multiset<std::string> out;
-    std::istringstream in(slurp(journal));
-    for (std::string l; std::getline(in, l);) out.insert(l);
-    return out;
-  };
   for (int jobs : {1, 2}) {
     Scratch s;
     const auto journal = s.dir / "journal";
@@ -307,7 +302,7 @@ steps:
     BOOST_TEST(r.count(Outcome::Ran) == 3u, "jobs " << jobs);     // wind x 2, use
     BOOST_TEST(r.count(Outcome::Cached) == 2u, "jobs " << jobs);  // sample, copy
     BOOST_TEST((r.tasks[2].status == Outcome::Cached));
-    const auto ran = lines(journal);
+    const auto ran = test::journal_lines(journal);
     BOOST_TEST(ran.count("w-0") == 1u, "jobs " << jobs);
     BOOST_TEST(ran.count("w-1") == 1u, "jobs " << jobs);
     BOOST_TEST(ran.count("use") == 1u);
@@ -321,7 +316,7 @@ steps:
     const RunReport fr = run(forced, jobs);
     BOOST_TEST(fr.ok());
     BOOST_TEST(fr.count(Outcome::Ran) == 2u, "jobs " << jobs);  // wind x 2
-    const auto reran = lines(journal);
+    const auto reran = test::journal_lines(journal);
     BOOST_TEST(reran.count("w-0") == 1u, "jobs " << jobs);
     BOOST_TEST(reran.count("w-1") == 1u, "jobs " << jobs);
     unsetenv("WVBI_TEST_JOURNAL");

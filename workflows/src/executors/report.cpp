@@ -8,6 +8,7 @@
 #include "meshio/progress.hpp"
 #include "workflows/pipeline/canonical.hpp"
 #include "workflows/pipeline/executor.hpp"
+#include "workflows/pipeline/plan_cache.hpp"
 
 namespace wvbi::workflows::pipeline {
 
@@ -81,32 +82,65 @@ static std::string tail_lines(const fs::path& file, std::size_t n) {
   return s;
 }
 
-void print_summary(std::FILE* out, const Pipeline& p, const Plan& plan, const RunReport& report,
-                   const Store& store) {
+namespace {
+
+struct SummaryRow {
+  std::string name, kind;
+  std::size_t tasks = 0;
+  std::size_t n[5] = {};  // per Outcome
+  double time = 0;
+};
+
+// The summary table: one row per step and the total.
+void print_table(std::FILE* out, const std::vector<SummaryRow>& rows, std::size_t tasks,
+                        double elapsed_s) {
   std::size_t width = 5;
-  for (const auto& s : p.steps) width = std::max(width, s.name.size());
+  for (const auto& r : rows) width = std::max(width, r.name.size());
   std::string table = fmt::format("{:<{}}  {:<8} {:>6} {:>6} {:>7} {:>7} {:>8}  {}\n", "step",
                                   width, "kind", "tasks", "ran", "cached", "failed", "skipped",
                                   "task time");
   std::size_t tot[5] = {};
   double tot_time = 0;
-  for (const auto& s : p.steps) {
-    std::size_t n[5] = {};
-    double time = 0;
-    for (std::size_t ti : s.tasks) {
-      const auto& o = report.tasks[ti];
-      n[static_cast<int>(o.status)]++;
-      if (o.status == Outcome::Ran || o.status == Outcome::Failed) time += o.wall_s;
-    }
-    for (int k = 0; k < 5; ++k) tot[k] += n[k];
-    tot_time += time;
-    table += fmt::format("{:<{}}  {:<8} {:>6} {:>6} {:>7} {:>7} {:>8}  {}\n", s.name, width, s.kind,
-                         s.tasks.size(), n[1], n[0], n[2], n[3] + n[4], seconds(time));
+  for (const auto& r : rows) {
+    for (int k = 0; k < 5; ++k) tot[k] += r.n[k];
+    tot_time += r.time;
+    table += fmt::format("{:<{}}  {:<8} {:>6} {:>6} {:>7} {:>7} {:>8}  {}\n", r.name, width, r.kind,
+                         r.tasks, r.n[1], r.n[0], r.n[2], r.n[3] + r.n[4], seconds(r.time));
   }
   table += fmt::format("{:<{}}  {:<8} {:>6} {:>6} {:>7} {:>7} {:>8}  {} (elapsed {})\n", "total",
-                       width, "", p.tasks.size(), tot[1], tot[0], tot[2], tot[3] + tot[4],
-                       seconds(tot_time), seconds(report.elapsed_s));
+                       width, "", tasks, tot[1], tot[0], tot[2], tot[3] + tot[4],
+                       seconds(tot_time), seconds(elapsed_s));
   std::fputs(table.c_str(), out);
+}
+
+}  // namespace
+
+void print_cached_summary(std::FILE* out, const CachedPlan& plan) {
+  std::vector<SummaryRow> rows;
+  for (const auto& s : plan.steps) {
+    SummaryRow r{s.name, s.kind, s.tasks, {}, 0};
+    r.n[static_cast<int>(Outcome::Cached)] = s.tasks;
+    rows.push_back(std::move(r));
+  }
+  print_table(out, rows, plan.tasks.size(), 0.0);
+}
+
+void print_summary(std::FILE* out, const Pipeline& p, const Plan& plan, const RunReport& report,
+                   const Store& store) {
+  std::vector<SummaryRow> rows;
+  std::size_t not_run[2] = {};  // skipped, stopped
+  for (const auto& s : p.steps) {
+    SummaryRow r{s.name, s.kind, s.tasks.size(), {}, 0};
+    for (std::size_t ti : s.tasks) {
+      const auto& o = report.tasks[ti];
+      r.n[static_cast<int>(o.status)]++;
+      if (o.status == Outcome::Ran || o.status == Outcome::Failed) r.time += o.wall_s;
+    }
+    not_run[0] += r.n[3];
+    not_run[1] += r.n[4];
+    rows.push_back(std::move(r));
+  }
+  print_table(out, rows, p.tasks.size(), report.elapsed_s);
   for (std::size_t i = 0; i < p.tasks.size(); ++i) {
     const auto& o = report.tasks[i];
     if (o.status != Outcome::Failed) continue;
@@ -116,9 +150,9 @@ void print_summary(std::FILE* out, const Pipeline& p, const Plan& plan, const Ru
                    .c_str(),
                out);
   }
-  if (tot[3] + tot[4] > 0)
-    std::fprintf(out, "\n%zu task(s) did not run because of failures%s\n", tot[3] + tot[4],
-                 tot[4] ? " (use --keep-going to run the independent ones)" : "");
+  if (not_run[0] + not_run[1] > 0)
+    std::fprintf(out, "\n%zu task(s) did not run because of failures%s\n", not_run[0] + not_run[1],
+                 not_run[1] ? " (use --keep-going to run the independent ones)" : "");
 }
 
 }  // namespace wvbi::workflows::pipeline

@@ -4,10 +4,14 @@
 #include <spdlog/spdlog.h>
 
 #include <cstdlib>
+#include <filesystem>
+#include <optional>
 #include <thread>
 
 #include "meshio/diagnostics.hpp"
+#include "workflows/pipeline/canonical.hpp"
 #include "workflows/pipeline/executor.hpp"
+#include "workflows/pipeline/plan_cache.hpp"
 #include "workflows/pipeline/run.hpp"
 
 #ifdef WVBI_HAVE_MPI
@@ -15,6 +19,8 @@
 #endif
 
 namespace wvbi::workflows::pipeline {
+
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -75,13 +81,43 @@ const Pipeline& load_kept(const std::filesystem::path& file, const StageRegistry
   return *kept;
 }
 
+// A no-op run without loading the pipeline: the plan cache (plan_cache.hpp, valid only for the
+// same pipeline bytes, program and input files), then the same store checks as make_plan's for
+// every task and the same lock-file check as update_lock's. nullopt: do the full run.
+std::optional<int> run_from_plan_cache(const RunRequest& req, const StageRegistry& stages) {
+  if (req.mpi || req.dry_run || !req.force_steps.empty()) return std::nullopt;
+  const auto store_dir = pipeline_store_dir(req.pipeline);
+  if (!store_dir) return std::nullopt;
+  std::error_code ec;
+  if (!fs::is_directory(*store_dir, ec)) return std::nullopt;
+  const Store store(*store_dir);
+  const StoreRunLock live(store, StoreRunLock::Mode::Shared);
+  const auto cached = load_plan_cache(req.pipeline, store, stages);
+  if (!cached) return std::nullopt;
+  std::string listing = cached->name + "\n";
+  bool all_good = true;
+  for (const auto& [id, key] : cached->tasks) {
+    all_good = all_good && store.check(key).good();
+    if (!all_good) break;
+    listing += id + ' ' + key + '\n';
+  }
+  all_good = all_good && store.lock_is_current(cached->lock_file, sha256_hex(listing));
+  store.save_index();
+  if (!all_good) return std::nullopt;
+  print_cached_summary(stdout, *cached);
+  std::fflush(stdout);
+  return 0;
+}
+
 int run_loaded(const RunRequest& req, const StageRegistry& stages, int rank) {
+  if (const auto noop = run_from_plan_cache(req, stages)) return *noop;
   const Pipeline& p = load_kept(req.pipeline, stages);
   check_steps_exist(p, req.force_steps, "--force");
   const Store store(p.store_dir);
   const StoreRunLock live(store, StoreRunLock::Mode::Shared);  // tells `wvbi gc` a run is live
   const LockFile lock = read_lock(p.lock_file);
   const Plan plan = make_plan(p, store, lock, req.force_steps);
+  if (rank == 0 && !req.mpi) save_plan_cache(p, plan, store, stages);
   if (rank == 0) report_damaged(p, plan, store);
   if (req.locked) {
     if (lock.tasks().empty())

@@ -9,6 +9,8 @@
 #include "substitute.hpp"
 #include "meshio/config_reader.hpp"
 #include "meshio/path_probe.hpp"
+#include "meshio/yaml_guard.hpp"
+#include "workflows/pipeline/canonical.hpp"
 
 namespace wvbi::workflows::pipeline {
 
@@ -23,6 +25,7 @@ struct Source {
   std::string file;
   fs::path canonical;  // to recognise a fragment included twice
   fs::path dir;
+  std::string sha256;  // of the bytes parsed
 };
 
 struct RawStep {
@@ -61,7 +64,11 @@ void load_sources(const fs::path& file, bool is_main, std::vector<fs::path>& sta
   // a no-op run). The same directory, found once.
   if (src->dir.empty()) src->dir = fs::current_path();
   try {
-    src->root = config::load_yaml_file(src->file);
+    // The bytes parsed are the bytes hashed (the plan cache trusts a plan only for them).
+    const std::string text =
+        meshio::read_input_file(src->file, config::YamlBounds{}.file_bytes, "YAML file");
+    src->sha256 = sha256_hex(text);
+    src->root = config::load_yaml_text(text, src->file);
   } catch (const SourceError& e) {
     for (const auto& d : e.diagnostics())
       diag.error(d.where.line ? d.where : included_from,
@@ -113,6 +120,10 @@ Pipeline load_pipeline(const fs::path& file_arg, const StageRegistry& stages, Di
   load_sources(file_arg, true, stack, sources, diag, {file, 0, 0});
   if (sources.empty() || sources.back()->file != file) return p;  // main file unreadable
   const Source& main = *sources.back();
+  for (const auto& src : sources) {
+    std::error_code ec;  // read already, so absolute() can only fail without a working directory
+    p.sources.emplace_back(fs::absolute(src->file, ec).lexically_normal(), src->sha256);
+  }
   detail::NodeArena arena;  // every node of this load shares one yaml-cpp memory (see there)
   for (const auto& src : sources) arena.adopt(src->root);
 

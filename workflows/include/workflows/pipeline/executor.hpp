@@ -57,5 +57,8 @@ void update_lock(const Pipeline& p, const Plan& plan, const Store& store, const 
 void print_dry_run(std::FILE* out, const Pipeline& p, const Plan& plan);
 void print_summary(std::FILE* out, const Pipeline& p, const Plan& plan, const RunReport& report,
                    const Store& store);
+// The same table for a no-op run served from the plan cache (every task cached).
+struct CachedPlan;
+void print_cached_summary(std::FILE* out, const CachedPlan& plan);
 
 }  // namespace wvbi::workflows::pipeline

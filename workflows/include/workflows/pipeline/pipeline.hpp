@@ -11,6 +11,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "meshio/diagnostics.hpp"
@@ -60,6 +61,9 @@ struct Pipeline {
   std::vector<Step> steps;          // in dependency order (a step after what it references)
   std::vector<Task> tasks;          // grouped by step, in step order
   std::map<std::string, std::size_t> step_index;
+  // Every file it was read from (includes, then the file itself): absolute path, SHA-256 of the
+  // bytes parsed.
+  std::vector<std::pair<std::filesystem::path, std::string>> sources;
 
   const Step& step_of(const Task& t) const { return steps[t.step]; }
 };
