@@ -28,5 +28,5 @@ cmake --build --preset fuzz -j "$jobs" --target wvbi_fuzz_targets
 status=0
 ctest --preset fuzz || status=$?
 # The figures of each run (executions, coverage) from the test log.
-grep -h 'executions in' build/fuzz/Testing/Temporary/LastTest.log || true
+grep -h ': [0-9]* executions' build/fuzz/Testing/Temporary/LastTest.log || true
 exit $status

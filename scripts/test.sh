@@ -26,4 +26,4 @@ echo "== unit tests under sanitizers, fuzz smoke"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --preset ci-asan -j "$jobs"
 # The fuzz smoke's figures (executions, coverage per target) from the test log.
-grep -h 'executions in' build/ci-asan/Testing/Temporary/LastTest.log || true
+grep -h ': [0-9]* executions' build/ci-asan/Testing/Temporary/LastTest.log || true

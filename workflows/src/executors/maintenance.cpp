@@ -84,7 +84,7 @@ std::vector<fs::path> stale_temporaries(const Store& store, const fs::path& lock
   };
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(store.root() / "tmp", ec)) consider(e.path());
-  for (const auto& sub : {"logs", "objects", ""})
+  for (const auto& sub : {"logs", "objects", "plans", ""})
     for (const auto& e : fs::directory_iterator(store.root() / sub, ec))
       if (e.is_regular_file(ec)) consider(e.path());
   const std::string lock_prefix = "." + lock_file.filename().string() + ".wvbi-tmp.";
