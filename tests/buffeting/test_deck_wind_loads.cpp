@@ -174,12 +174,18 @@ BOOST_AUTO_TEST_CASE(ramp_and_force_scale) {
   const auto Lr = compute_modal_wind_loads(d.basis, line, w, o);
   double eramp = 0;
   for (Eigen::Index k = 0; k < w.t.size(); ++k) {
+    // The wind speed ramps (Sect. 5.3): mean and buffeting forces are quadratic in it.
     const double r = std::min(1.0, w.t(k) / 10.0);
-    eramp = std::max(eramp, (Lr.Q.col(k) - r * L1.Q.col(k)).cwiseAbs().maxCoeff());
+    eramp = std::max(eramp, (Lr.Q.col(k) - r * r * L1.Q.col(k)).cwiseAbs().maxCoeff());
   }
-  BOOST_TEST_MESSAGE("ramp over 10 s: max |Q_ramp - r(t) Q| = " << eramp);
+  BOOST_TEST_MESSAGE("wind speed ramp over 10 s: max |Q_ramp - r(t)^2 Q| = " << eramp);
   BOOST_TEST(eramp <= 1e-12 * L1.Q.cwiseAbs().maxCoeff());
   BOOST_TEST((Lr.Q.col(0).array() == 0).all());
+  // C_ae, K_ae stay the full-wind values; the integrator applies r and r² (ramp_s travels).
+  BOOST_TEST(Lr.ramp_s == 10.0);
+  BOOST_TEST(L1.ramp_s == 0.0);
+  BOOST_TEST((Lr.C_ae - L1.C_ae).cwiseAbs().maxCoeff() == 0.0);
+  BOOST_TEST((Lr.K_ae - L1.K_ae).cwiseAbs().maxCoeff() == 0.0);
 
   // Scale 7 (paper Sect. 6) with the self-excited terms off: the response scales exactly.
   o.ramp_s = 0;

@@ -4,8 +4,10 @@
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>
+#include <utility>
 
 #include "vbi_test_models.hpp"
+#include "wvbi/buffeting/modal_integration.hpp"
 #include "wvbi/vbi/coupled_solver.hpp"
 
 using namespace wvbi;
@@ -126,4 +128,66 @@ BOOST_AUTO_TEST_CASE(per_mode_damping_list) {
     BOOST_TEST_MESSAGE(e.what());
     BOOST_TEST(std::string(e.what()).find(std::to_string(m + 1) + " values") != std::string::npos);
   }
+}
+
+BOOST_AUTO_TEST_CASE(deck_wind_ramp_agrees_with_the_buffeting_integrator) {
+  // No vehicles: vbi integrates the same modal system as `buffeting`, both by the trapezoidal
+  // rule. Inside the wind ramp buffeting refactors its matrix per step; vbi keeps the full-wind
+  // C_ae, K_ae in its matrix and solves for the surplus by fixed point: the same equations, so
+  // the two agree to round-off, and a run with the aeroelastic terms frozen differs.
+  BeamSpec s;
+  s.vertical_modes = 3;
+  const modal::ModalBasis basis = vbi::test::ss_beam_basis(s);
+  const auto m = static_cast<Eigen::Index>(basis.num_modes_stored());
+  const double dt = 0.01, T = 20, W = 2 * M_PI * 1.3;
+  const auto nt = static_cast<Eigen::Index>(std::llround(T / dt)) + 1;
+  buffeting::ModalWindLoads L;
+  L.dt_s = dt;
+  L.Q.resize(m, nt);
+  L.C_ae.resize(m, m);
+  L.K_ae.resize(m, m);
+  for (Eigen::Index i = 0; i < m; ++i)
+    for (Eigen::Index j = 0; j < m; ++j) {  // non-symmetric, of the size of the structural terms
+      L.C_ae(i, j) = 0.3 * basis.omega_rad_s[i] * (i == j ? 0.2 : 0.05 * static_cast<double>(i - j));
+      L.K_ae(i, j) = 0.2 * basis.omega_rad_s[i] * basis.omega_rad_s[j] * (i == j ? 0.3 : 0.04 * static_cast<double>(j - i));
+    }
+  auto run_with = [&](double ramp_s) {
+    buffeting::ModalWindLoads Lr = L;
+    Lr.ramp_s = ramp_s;
+    for (Eigen::Index k = 0; k < nt; ++k) {
+      const double t = dt * static_cast<double>(k), r = buffeting::wind_ramp_factor(t, ramp_s);
+      for (Eigen::Index i = 0; i < m; ++i) Lr.Q(i, k) = r * r * (50.0 + 20.0 * std::cos(W * t + static_cast<double>(i)));
+    }
+    vbi::Scenario sc = vbi::test::one_lane(basis);
+    sc.damping_ratio = {0.01};
+    sc.deck_wind = &Lr;
+    vbi::SolverOptions opt;
+    opt.dt_s = dt;
+    opt.end_time_s = T;
+    opt.bridge_static_start = false;
+    const vbi::RunResult rv = vbi::run_coupled(sc, opt);
+    const Eigen::VectorXd xi = Eigen::VectorXd::Constant(m, 0.01);
+    const buffeting::ModalResponse rb = buffeting::integrate_newmark(basis.omega_rad_s, xi, std::move(Lr));
+    return std::make_pair(Eigen::MatrixXd(rv.q_b.transpose()), rb.q);
+  };
+  const auto [v0, b0] = run_with(0);
+  const auto [v1, b1] = run_with(10);
+  const double peak = b1.cwiseAbs().maxCoeff();
+  const double e0 = (v0 - b0).cwiseAbs().maxCoeff() / b0.cwiseAbs().maxCoeff();
+  const double e1 = (v1 - b1).cwiseAbs().maxCoeff() / peak;
+  // The buffeting integrator on the ramped loads but with the aeroelastic terms frozen.
+  buffeting::ModalWindLoads Lf = L;
+  Lf.Q.resize(m, nt);
+  for (Eigen::Index k = 0; k < nt; ++k) {
+    const double t = dt * static_cast<double>(k), r = buffeting::wind_ramp_factor(t, 10);
+    for (Eigen::Index i = 0; i < m; ++i) Lf.Q(i, k) = r * r * (50.0 + 20.0 * std::cos(W * t + static_cast<double>(i)));
+  }
+  const Eigen::MatrixXd bf = buffeting::integrate_newmark(basis.omega_rad_s, Eigen::VectorXd::Constant(m, 0.01),
+                                                          std::move(Lf)).q;
+  const double efrozen = (bf - b1).cwiseAbs().maxCoeff() / peak;
+  BOOST_TEST_MESSAGE("vbi vs buffeting, no vehicle, " << m << " modes: no ramp " << e0 << ", wind ramp 10 s " << e1
+                                                      << " (frozen aero differs by " << efrozen << ")");
+  BOOST_TEST(e0 < 1e-10);
+  BOOST_TEST(e1 < 1e-10);
+  BOOST_TEST(efrozen > 1e-3);
 }

@@ -25,7 +25,7 @@ namespace {
 class BuffetingStage final : public Stage {
  public:
   std::string kind() const override { return "buffeting"; }
-  std::string code_version() const override { return "buffeting-2"; }
+  std::string code_version() const override { return "buffeting-3"; }  // 3: the ramp is a wind-speed ramp (forces r², C_ae r, K_ae r²)
   std::string summary() const override {
     return "bridge response to the deck wind (mean, buffeting, self-excited; no vehicles), HDF5";
   }

@@ -21,7 +21,7 @@ namespace {
 class VbiStage final : public Stage {
  public:
   std::string kind() const override { return "vbi"; }
-  std::string code_version() const override { return "vbi-4"; }  // 2: wind_beta_deg/wind_record, no loop_wall_s in run.h5; 3: axle stencil sums; 4: axle columns (round-off)
+  std::string code_version() const override { return "vbi-5"; }  // 2: wind_beta_deg/wind_record, no loop_wall_s in run.h5; 3: axle stencil sums; 4: axle columns (round-off); 5: wind-speed ramp, initial bridge acceleration
   std::string summary() const override {
     return "vehicles crossing the bridge under wind, coupled (Eq. 17), with accident-risk ratios (Eq. 28), HDF5";
   }

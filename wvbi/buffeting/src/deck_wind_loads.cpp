@@ -230,12 +230,13 @@ ModalWindLoads compute_modal_wind_loads(const modal::ModalBasis& basis, const De
   } else {
     out.Q.colwise() = q_mean;
   }
-  if (options.ramp_s > 0)
-    for (Eigen::Index k = 0; k < nt; ++k) {
-      const double r = (wind.t(k) - wind.t(0)) / options.ramp_s;
-      if (r >= 1) break;
-      out.Q.col(k) *= r;
-    }
+  // The wind speed ramp (Sect. 5.3): every force of Eq. (18)-(19) is quadratic in the speed.
+  out.ramp_s = options.ramp_s;
+  for (Eigen::Index k = 0; k < nt; ++k) {
+    const double r = wind_ramp_factor(static_cast<double>(k) * dt, options.ramp_s);
+    if (r >= 1) break;
+    out.Q.col(k) *= r * r;
+  }
 
   out.C_ae = Eigen::MatrixXd::Zero(m, m);
   out.K_ae = Eigen::MatrixXd::Zero(m, m);

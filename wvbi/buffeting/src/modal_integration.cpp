@@ -52,19 +52,62 @@ ModalResponse integrate_newmark(const Eigen::VectorXd& omega_rad_s, const Eigen:
   r.q.col(0).setZero();
   r.qd.col(0).setZero();
 
-  // The force terms g_k = Bf (Q_k + Q_k+1) of all steps first, by independent column blocks on
-  // the threads (each column is the same product whatever the split), kept in q̇'s column k+1
-  // until step k replaces it by q̇_k+1: no extra m × nt buffer.
+  // Steps that start inside the wind ramp (t_k < ramp_s) see r C_ae and r² K_ae, which change
+  // every step: there the system is refactored per step (small LUs, once per ramp step).
+  Eigen::Index ramp_steps = 0;  // steps k -> k+1 with r(t_k) < 1
+  if (loads.ramp_s > 0)
+    while (ramp_steps + 1 < nt &&
+           wind_ramp_factor(static_cast<double>(ramp_steps) * loads.dt_s, loads.ramp_s) < 1)
+      ++ramp_steps;
+  auto ramped = [&](Eigen::Index k, Eigen::MatrixXd& Ck, Eigen::MatrixXd& Kk) {
+    const double rr = wind_ramp_factor(static_cast<double>(k) * loads.dt_s, loads.ramp_s);
+    Ck = Ct + (rr - 1) * loads.C_ae;
+    Kk = Kt + (rr * rr - 1) * loads.K_ae;
+  };
+
+  // The force terms g_k = Bf (Q_k + Q_k+1) of the constant-matrix steps first, by independent
+  // column blocks on the threads (each column is the same product whatever the split), kept in
+  // q̇'s column k+1 until step k replaces it by q̇_k+1: no extra m × nt buffer.
   constexpr Eigen::Index kBlock = 512;
-  const auto force_blocks = static_cast<std::size_t>((nt - 1 + kBlock - 1) / kBlock);
+  const Eigen::Index n_const = nt - 1 - ramp_steps;  // steps after the ramp
+  const auto force_blocks = static_cast<std::size_t>((n_const + kBlock - 1) / kBlock);
   parallel_for(force_blocks, threads, [&](std::size_t b) {
-    const Eigen::Index n0 = static_cast<Eigen::Index>(b) * kBlock, nb = std::min(kBlock, nt - 1 - n0);
+    const Eigen::Index n0 = ramp_steps + static_cast<Eigen::Index>(b) * kBlock,
+                       nb = std::min(kBlock, nt - 1 - n0);
     r.qd.middleCols(n0 + 1, nb).noalias() =
         Bf * (loads.Q.middleCols(n0, nb) + loads.Q.middleCols(n0 + 1, nb));
   });
-  // The recursion itself is sequential: one m × 2m product per step, no allocation.
   Eigen::VectorXd x = Eigen::VectorXd::Zero(2 * m), vnew(m);  // x = [v; q]
-  for (Eigen::Index k = 0; k + 1 < nt; ++k) {
+  if (ramp_steps > 0) {
+    // Trapezoidal rule with the matrices of each end, a_k = Q_k − C_k v_k − K_k q_k:
+    //   S₊ v₊ = v + h a_k − h² K₊ v − h K₊ q + h Q₊,   S₊ = I + h C₊ + h² K₊.
+    Eigen::MatrixXd Ck(m, m), Kk(m, m), C1(m, m), K1(m, m), S1(m, m);
+    Eigen::PartialPivLU<Eigen::MatrixXd> lu1(m);
+    Eigen::VectorXd a(m), b(m);
+    ramped(0, Ck, Kk);
+    for (Eigen::Index k = 0; k < ramp_steps; ++k) {
+      auto v = x.head(m), q = x.tail(m);
+      a = loads.Q.col(k);
+      a.noalias() -= Ck * v;
+      a.noalias() -= Kk * q;
+      ramped(k + 1, C1, K1);
+      S1.noalias() = h * C1 + h * h * K1;
+      S1.diagonal().array() += 1.0;
+      lu1.compute(S1);
+      b = v + h * a + h * loads.Q.col(k + 1);
+      b.noalias() -= (h * h) * (K1 * v);
+      b.noalias() -= h * (K1 * q);
+      vnew = lu1.solve(b);
+      q += h * (v + vnew);
+      v = vnew;
+      r.qd.col(k + 1) = v;
+      r.q.col(k + 1) = q;
+      Ck.swap(C1);
+      Kk.swap(K1);
+    }
+  }
+  // After the ramp the recursion is one m × 2m product per step, no allocation.
+  for (Eigen::Index k = ramp_steps; k + 1 < nt; ++k) {
     vnew.noalias() = A * x;
     vnew += r.qd.col(k + 1);
     x.tail(m) += h * (x.head(m) + vnew);
@@ -72,7 +115,8 @@ ModalResponse integrate_newmark(const Eigen::VectorXd& omega_rad_s, const Eigen:
     r.qd.col(k + 1) = x.head(m);
     r.q.col(k + 1) = x.tail(m);
   }
-  // q̈ = Q − Ct q̇ − Kt q, in Q's storage, by column blocks.
+  // q̈ = Q − C q̇ − K q, in Q's storage, by column blocks (the ramp's columns with their own
+  // matrices).
   r.qdd = std::move(loads.Q);
   const auto acc_blocks = static_cast<std::size_t>((nt + 4 * kBlock - 1) / (4 * kBlock));
   parallel_for(acc_blocks, threads, [&](std::size_t b) {
@@ -80,6 +124,16 @@ ModalResponse integrate_newmark(const Eigen::VectorXd& omega_rad_s, const Eigen:
     r.qdd.middleCols(c0, nc).noalias() -= Ct * r.qd.middleCols(c0, nc);
     r.qdd.middleCols(c0, nc).noalias() -= Kt * r.q.middleCols(c0, nc);
   });
+  if (ramp_steps > 0) {
+    Eigen::MatrixXd Ck(m, m), Kk(m, m);
+    for (Eigen::Index k = 0; k <= ramp_steps; ++k) {
+      ramped(k, Ck, Kk);  // undo the full-wind terms, apply the ramped ones
+      r.qdd.col(k).noalias() += Ct * r.qd.col(k);
+      r.qdd.col(k).noalias() -= Ck * r.qd.col(k);
+      r.qdd.col(k).noalias() += Kt * r.q.col(k);
+      r.qdd.col(k).noalias() -= Kk * r.q.col(k);
+    }
+  }
   return r;
 }
 

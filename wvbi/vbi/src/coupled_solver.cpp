@@ -17,8 +17,6 @@
 // U H Wᵀ = Ū H̄ W̄ᵀ with H̄ = Sᵀ H S (6 columns per 13-DOF truck instead of 8 contacts).
 #include "wvbi/vbi/coupled_solver.hpp"
 
-#include "wvbi/buffeting/buffeting_config.hpp"  // modal_damping
-
 #include <fmt/format.h>
 
 #include <Eigen/Dense>
@@ -30,6 +28,7 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "coupled_setup.hpp"
 #include "meshio/memory_budget.hpp"
 #include "small_lu.hpp"
 #include "stencil_sums.hpp"
@@ -41,56 +40,13 @@ namespace {
 // The capacitance system is solved to this relative residual (else refactored exactly).
 constexpr double kCapacitanceTolerance = 1e-13;
 constexpr int kMaxRefinements = 12;
+// The wind ramp's fixed point on the aeroelastic surplus (relative change of q per sweep).
+constexpr double kRampTolerance = 1e-14;
+constexpr int kMaxRampSweeps = 50;
 
-struct Contact {
-  int wheel = 0;
-  bool vertical = true;
-  int dof = 0;
-  double k = 0, c = 0, khat = 0;
-  double x_local = 0;     // wheel x_m (vehicle axes)
-  double y_rel = 0;       // global y of the wheel minus the girder's centroid y
-  const RoadLine* road = nullptr;  // vertical contacts only; nullptr: smooth
-};
-
-struct MovingForce {   // a wheel without a DOF: a constant force on the deck
-  int wheel = 0;
-  double force_n = 0;  // downwards
-  double x_local = 0, y_rel = 0;
-};
-
-struct VehicleRun {
-  const VehiclePass* pass = nullptr;
-  const DeckLine* line = nullptr;
-  int line_index = 0;
-  double dir = 1, x_entry_ref = 0, t_entry = 0;
-  int s0 = 0, s1 = 0;  // first and last step on the road
-  std::vector<Contact> contacts;
-  std::vector<MovingForce> forces;
-  Eigen::MatrixXd Avinv, AvinvE, H;
-  Eigen::VectorXd z, zd, zdd, zn, Rv, ahat, vhat, z0, fw;
-  Eigen::VectorXd rho0, t0, rho, T, u;
-  std::vector<int> slot;  // contact -> coupled column in this step (-1: off the deck)
-  std::vector<int> order;  // contacts by x along the vehicle, vertical first: an axle's wheels adjacent
-  // This step's coupled columns [col0, col0 + ncols) and H on them, H̄ = Sᵀ H S (S: contacts to
-  // columns; a lateral wheel pair with the same a_c and W_c shares one column).
-  int col0 = 0, ncols = 0;
-  Eigen::MatrixXd Hbar;
-  VehicleWindSample wind;
-  VehicleHistory* hist = nullptr;
-  bool on_deck = false;
-};
-
-void check_road(const RoadLine* road, double x0, double x1, const std::string& lane, int vehicle) {
-  if (!road || road->empty()) return;
-  if (road->dx_m <= 0 || road->r_m.size() < 2)
-    throw std::invalid_argument(fmt::format("vbi: lane '{}': a road profile needs dx_m > 0 and two samples", lane));
-  const double tol = 1e-9 * std::max(1.0, std::abs(x1 - x0));
-  if (x0 < road->x0_m - tol || x1 > road->x_end() + tol)
-    throw std::invalid_argument(fmt::format(
-        "vbi: lane '{}': vehicle {} travels x = {:.6g} .. {:.6g} m, but the road profile covers only {:.6g} .. "
-        "{:.6g} m (approach slabs included)",
-        lane, vehicle, x0, x1, road->x0_m, road->x_end()));
-}
+using detail::Contact;
+using detail::MovingForce;
+using detail::VehicleRun;
 
 }  // namespace
 
@@ -109,141 +65,18 @@ RunResult run_coupled(const Scenario& sc, const SolverOptions& opt) {
   const double a0 = 1 / (bet * dt * dt), a1 = gam / (bet * dt), a2 = 1 / (bet * dt), a3 = 1 / (2 * bet) - 1,
                a4 = gam / bet - 1, a5 = dt / 2 * (gam / bet - 2);
 
-  // Bridge block: M = I, C' = 2ζω + C_ae, K' = ω² + K_ae.
-  Eigen::MatrixXd Cb = Eigen::MatrixXd::Zero(m, m), Kb = Eigen::MatrixXd::Zero(m, m);
-  Eigen::VectorXd zeta;
-  try {
-    zeta = buffeting::modal_damping(sc.damping_ratio, m);
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument("vbi: " + std::string(e.what()));
-  }
-  for (Eigen::Index i = 0; i < m; ++i) {
-    Cb(i, i) = 2 * zeta[i] * basis.omega_rad_s[i];
-    Kb(i, i) = basis.omega_rad_s[i] * basis.omega_rad_s[i];
-  }
+  const detail::BridgeBlock bridge = detail::bridge_block(sc, a0, a1);
+  const Eigen::MatrixXd &Cb = bridge.Cb, &Kb = bridge.Kb, &Abinv = bridge.Abinv;
+  const std::vector<Eigen::MatrixXd> &phi_tab = bridge.phi_tab, &abinv_tab = bridge.abinv_tab;
   const buffeting::ModalWindLoads* dw = sc.deck_wind;
-  if (dw) {
-    if (dw->Q.rows() != m || dw->C_ae.rows() != m || dw->C_ae.cols() != m || dw->K_ae.rows() != m ||
-        dw->K_ae.cols() != m)
-      throw std::invalid_argument(fmt::format("vbi: the deck wind has {} modes (Q), C_ae {}x{}, K_ae {}x{}; the modal "
-                                              "basis has {}",
-                                              dw->Q.rows(), dw->C_ae.rows(), dw->C_ae.cols(), dw->K_ae.rows(),
-                                              dw->K_ae.cols(), m));
-    if (!(dw->dt_s > 0) || dw->Q.cols() < 1) throw std::invalid_argument("vbi: the deck wind has no time steps");
-    Cb += dw->C_ae;
-    Kb += dw->K_ae;
-  }
-  const Eigen::MatrixXd Ab = Kb + a1 * Cb + a0 * Eigen::MatrixXd::Identity(m, m);
-  const Eigen::PartialPivLU<Eigen::MatrixXd> Ab_lu(Ab);
-  const Eigen::MatrixXd Abinv = Ab_lu.inverse();
-  if (!Abinv.allFinite()) throw std::invalid_argument("vbi: the bridge's Newmark matrix is singular");
 
-  std::vector<Eigen::MatrixXd> phi_tab, abinv_tab;
-  for (const DeckLine& line : sc.deck_lines) {
-    phi_tab.push_back(line.shape_table(basis));
-    abinv_tab.push_back(Abinv * phi_tab.back());
-  }
-
-  // Vehicles: timeline, contacts, condensed blocks.
-  std::vector<VehicleRun> runs(sc.vehicles.size());
-  // A step index from a time / dt in double: a tiny dt or a very slow vehicle must be refused
-  // with the figure, not wrap an int.
-  auto step_index = [&](double steps_d, const std::string& what) {
-    constexpr double kMaxSteps = 1.0e9;
-    if (!(steps_d >= 0 && steps_d < kMaxSteps))
-      throw std::invalid_argument(fmt::format(
-          "vbi: {} falls at step {:.3g} of dt = {:.3g} s; at most {:.0e} steps (coarsen dt_s, or check "
-          "the vehicle speed and entry time)", what, steps_d, dt, kMaxSteps));
-    return static_cast<int>(steps_d);
+  detail::VehicleSetup setup = detail::prepare_vehicles(sc, dt, a0, a1);
+  std::vector<detail::VehicleRun>& runs = setup.runs;
+  const int last_step = setup.last_step;
+  const std::size_t total_contacts = setup.total_contacts;
+  auto step_index = [dt](double steps_d, const std::string& what) {
+    return detail::step_index(steps_d, dt, what);
   };
-  int last_step = 0;
-  std::size_t total_contacts = 0;
-  for (std::size_t v = 0; v < sc.vehicles.size(); ++v) {
-    const VehiclePass& p = sc.vehicles[v];
-    const vehicle::VehicleModel& vm = p.model;
-    VehicleRun& r = runs[v];
-    r.pass = &p;
-    if (p.lane < 0 || p.lane >= static_cast<int>(sc.lanes.size()))
-      throw std::invalid_argument(fmt::format("vbi: vehicle {} is on lane {}, there are {}", v, p.lane, sc.lanes.size()));
-    const Lane& lane = sc.lanes[static_cast<std::size_t>(p.lane)];
-    if (lane.deck_line < 0 || lane.deck_line >= static_cast<int>(sc.deck_lines.size()))
-      throw std::invalid_argument(fmt::format("vbi: lane '{}' refers to deck line {}", lane.name, lane.deck_line));
-    r.line_index = lane.deck_line;
-    r.line = &sc.deck_lines[static_cast<std::size_t>(lane.deck_line)];
-    if (!(std::abs(p.speed_mps) > 0)) throw std::invalid_argument(fmt::format("vbi: vehicle {} has no speed", v));
-    if (vm.wheels.empty() || vm.static_wheel_load_n.size() != vm.wheels.size())
-      throw std::invalid_argument(fmt::format("vbi: vehicle {} ('{}') has {} wheels and {} static loads", v, vm.name,
-                                              vm.wheels.size(), vm.static_wheel_load_n.size()));
-    r.dir = p.speed_mps > 0 ? 1.0 : -1.0;
-    double xmin = vm.wheels.front().x_m, xmax = xmin;
-    for (const auto& w : vm.wheels) xmin = std::min(xmin, w.x_m), xmax = std::max(xmax, w.x_m);
-    const double near_edge = r.dir > 0 ? r.line->x_start() : r.line->x_end();
-    const double far_edge = r.dir > 0 ? r.line->x_end() : r.line->x_start();
-    r.x_entry_ref = near_edge - r.dir * (sc.approach_length_m + xmax);
-    const double exit_ref = far_edge + r.dir * (sc.approach_length_m - xmin);  // rear wheel at the slab's end
-    r.t_entry = p.entry_time_s;
-    r.s0 = step_index(std::ceil(p.entry_time_s / dt - 1e-9), fmt::format("vehicle {}'s entry", v));
-    r.s1 = step_index(std::floor((p.entry_time_s + std::abs(exit_ref - r.x_entry_ref) / std::abs(p.speed_mps)) / dt + 1e-9),
-                      fmt::format("vehicle {}'s exit", v));
-    last_step = std::max(last_step, r.s1);
-    // Wheel travel for the road check.
-    const double xa = std::min(r.x_entry_ref, exit_ref) + std::min(r.dir * xmin, r.dir * xmax);
-    const double xb = std::max(r.x_entry_ref, exit_ref) + std::max(r.dir * xmin, r.dir * xmax);
-    check_road(&lane.road_minus_y, xa, xb, lane.name, static_cast<int>(v));
-    check_road(&lane.road_plus_y, xa, xb, lane.name, static_cast<int>(v));
-
-    const int n = vm.num_dofs();
-    for (std::size_t w = 0; w < vm.wheels.size(); ++w) {
-      const vehicle::WheelContact& wc = vm.wheels[w];
-      const double y_side = r.dir * wc.y_m;
-      const double y_rel = lane.eccentricity_m + y_side;
-      const RoadLine* road = y_side > 0 ? &lane.road_plus_y : &lane.road_minus_y;
-      if (road->empty()) road = nullptr;
-      if (wc.dof_vertical >= n || wc.dof_lateral >= n)
-        throw std::invalid_argument(fmt::format("vbi: vehicle '{}' wheel '{}' refers to DOF beyond {}", vm.name, wc.name, n));
-      if (wc.dof_vertical < 0) {
-        r.forces.push_back({static_cast<int>(w), vm.static_wheel_load_n[w], wc.x_m, y_rel});
-      } else {
-        r.contacts.push_back({static_cast<int>(w), true, wc.dof_vertical, wc.k_vertical_n_per_m, wc.c_vertical_ns_per_m,
-                              wc.k_vertical_n_per_m + a1 * wc.c_vertical_ns_per_m, wc.x_m, y_rel, road});
-      }
-      if (wc.dof_lateral >= 0 && wc.k_lateral_n_per_m > 0)
-        r.contacts.push_back({static_cast<int>(w), false, wc.dof_lateral, wc.k_lateral_n_per_m, wc.c_lateral_ns_per_m,
-                              wc.k_lateral_n_per_m + a1 * wc.c_lateral_ns_per_m, wc.x_m, y_rel, nullptr});
-    }
-    const auto nc = static_cast<Eigen::Index>(r.contacts.size());
-    total_contacts += r.contacts.size();
-    if (n > 0) {
-      if (vm.M.rows() != n || vm.M.cols() != n || vm.C.rows() != n || vm.K.rows() != n || vm.gravity_load.size() != n)
-        throw std::invalid_argument(fmt::format("vbi: vehicle '{}': M, C, K, gravity sizes differ", vm.name));
-      const Eigen::MatrixXd Av = vm.K + a1 * vm.C + a0 * vm.M;
-      r.Avinv = Eigen::PartialPivLU<Eigen::MatrixXd>(Av).inverse();
-      const Eigen::FullPivLU<Eigen::MatrixXd> klu(vm.K);
-      if (!klu.isInvertible() || !r.Avinv.allFinite())
-        throw std::invalid_argument(fmt::format(
-            "vbi: vehicle '{}': its stiffness on a fixed road is singular (a DOF without springs?)", vm.name));
-      Eigen::MatrixXd E = Eigen::MatrixXd::Zero(n, nc);
-      for (Eigen::Index c = 0; c < nc; ++c) E(r.contacts[static_cast<std::size_t>(c)].dof, c) = 1;
-      r.AvinvE = r.Avinv * E;
-      const Eigen::MatrixXd G = E.transpose() * r.AvinvE;
-      Eigen::VectorXd khat(nc);
-      for (Eigen::Index c = 0; c < nc; ++c) khat[c] = r.contacts[static_cast<std::size_t>(c)].khat;
-      r.H = Eigen::MatrixXd::Identity(nc, nc) - khat.asDiagonal() * G;
-      if (vm.wind_load_map.size() > 0 && (vm.wind_load_map.rows() != n || vm.wind_load_map.cols() != 6))
-        throw std::invalid_argument(fmt::format("vbi: vehicle '{}': wind_load_map is {}x{}, expected {}x6", vm.name,
-                                                vm.wind_load_map.rows(), vm.wind_load_map.cols(), n));
-    }
-    for (Eigen::VectorXd* vec : {&r.z, &r.zd, &r.zdd, &r.zn, &r.Rv, &r.ahat, &r.vhat, &r.z0, &r.fw}) vec->setZero(n);
-    for (Eigen::VectorXd* vec : {&r.rho0, &r.t0, &r.rho, &r.T, &r.u}) vec->setZero(nc);
-    r.slot.assign(static_cast<std::size_t>(nc), -1);
-    r.order.resize(static_cast<std::size_t>(nc));
-    std::iota(r.order.begin(), r.order.end(), 0);
-    std::stable_sort(r.order.begin(), r.order.end(), [&](int a, int b) {
-      const Contact &ca = r.contacts[static_cast<std::size_t>(a)], &cb = r.contacts[static_cast<std::size_t>(b)];
-      return ca.x_local != cb.x_local ? ca.x_local < cb.x_local : ca.vertical && !cb.vertical;
-    });
-    r.Hbar.setZero(nc, nc);
-  }
 
   const int steps = opt.end_time_s > 0 ? step_index(std::floor(opt.end_time_s / dt + 1e-9), "the end time") + 1
                                         : last_step + 1;
@@ -326,8 +159,51 @@ RunResult run_coupled(const Scenario& sc, const SolverOptions& opt) {
             r.Hbar.topLeftCorner(r.ncols, r.ncols).lazyProduct(in.segment(r.col0, r.ncols));
   };
 
+  // λ = (I + H̄ W̄ᵀ Ũ)⁻¹ s_rhs for this step's nc columns (owner[0..nc) set).
+  auto solve_capacitance = [&](int nc) {
+    const bool same_set = nc == cap_n && std::equal(owner.begin(), owner.begin() + nc, cap_owner.begin());
+    bool solved = false;
+    if (same_set && !refresh_next) {
+      // The capacitance matrix changes little from step to step (the contacts move by VΔt):
+      // refine with the factors of a recent one, the exact matrix applied matrix-free.
+      lam.head(nc) = s_rhs.head(nc);
+      lu_solve(Cap, nc, piv, lam.head(nc));
+      const double target = kCapacitanceTolerance * std::max(s_rhs.head(nc).norm(), 1e-300);
+      for (int it = 0; it < kMaxRefinements; ++it) {
+        tmp_m.noalias() = Ut.leftCols(nc) * lam.head(nc);
+        wy.head(nc).noalias() = W.leftCols(nc).transpose() * tmp_m;
+        apply_H(wy, resid);
+        resid.head(nc) = s_rhs.head(nc) - lam.head(nc) - resid.head(nc);
+        ++res.capacitance_iterations;
+        if (resid.head(nc).norm() <= target) {
+          solved = true;
+          refresh_next = it >= 7;  // a sweep costs ~1/30 of a factorisation
+          break;
+        }
+        lu_solve(Cap, nc, piv, resid.head(nc));
+        lam.head(nc) += resid.head(nc);
+      }
+    }
+    if (!solved) {  // factor the exact capacitance matrix of this step
+      P.topLeftCorner(nc, nc).noalias() = W.leftCols(nc).transpose() * Ut.leftCols(nc);
+      for (const VehicleRun& r : runs)
+        if (r.ncols > 0)
+          Cap.block(r.col0, 0, r.ncols, nc).noalias() =
+              r.Hbar.topLeftCorner(r.ncols, r.ncols).lazyProduct(P.block(r.col0, 0, r.ncols, nc));
+      Cap.topLeftCorner(nc, nc).diagonal().array() += 1.0;
+      lu_factor(Cap, nc, piv);
+      ++res.capacitance_factorisations;
+      cap_n = nc;
+      std::copy(owner.begin(), owner.begin() + nc, cap_owner.begin());
+      refresh_next = false;
+      lam.head(nc) = s_rhs.head(nc);
+      lu_solve(Cap, nc, piv, lam.head(nc));
+    }
+  };
+
   Eigen::VectorXd q = Eigen::VectorXd::Zero(m), qd = Eigen::VectorXd::Zero(m), qdd = Eigen::VectorXd::Zero(m);
   Eigen::VectorXd Qt = Eigen::VectorXd::Zero(m), Rb(m), ahat_b(m), vhat_b(m), y(m), qn(m);
+  Eigen::VectorXd q_pred(m), q_prev(m), dq(m), dforce(m), dqn(m);  // the wind ramp's sweeps
   auto deck_load = [&](double t, Eigen::VectorXd& out) {
     if (!dw) return out.setZero(), void();
     if (dw->Q.cols() == 1) return out = dw->Q.col(0), void();
@@ -341,6 +217,10 @@ RunResult run_coupled(const Scenario& sc, const SolverOptions& opt) {
     deck_load(0.0, Qt);
     q = Kb.partialPivLu().solve(Qt);
   }
+  // The initial acceleration of the bridge from its equation (0 in static equilibrium).
+  deck_load(0.0, Qt);
+  qdd = Qt;
+  qdd.noalias() -= Kb * q;
 
   auto wind_of = [&](int v, VehicleRun& r, double t, double x_ref) {
     r.wind = VehicleWindSample{};
@@ -415,6 +295,17 @@ RunResult run_coupled(const Scenario& sc, const SolverOptions& opt) {
     vhat_b.noalias() = a1 * q + a4 * qd + a5 * qdd;
     Rb = Qt + ahat_b;
     Rb.noalias() += Cb * vhat_b;
+    const bool in_ramp = dw && t < dw->ramp_s;
+    if (in_ramp) {
+      // Inside the wind ramp the aeroelastic terms are r C_ae, r² K_ae (modal_wind_loads.hpp);
+      // Cb, Kb hold the full-wind ones, so their surplus F(q) = (1 − r) C_ae q̇ + (1 − r²) K_ae q,
+      // q̇ = a1 q − v̂, enters as a load: here at the predictor, then solved for below.
+      const double rr = buffeting::wind_ramp_factor(t, dw->ramp_s);
+      q_pred = q + dt * qd + (0.5 * dt * dt) * qdd;
+      dq = a1 * q_pred - vhat_b;
+      Rb.noalias() += (1 - rr) * (dw->C_ae * dq);
+      Rb.noalias() += (1 - rr * rr) * (dw->K_ae * q_pred);
+    }
     y.noalias() = Abinv * Rb;
 
     int nc = 0, ncontacts = 0;  // coupled columns and contacts on the deck in this step
@@ -533,48 +424,39 @@ RunResult run_coupled(const Scenario& sc, const SolverOptions& opt) {
       // q = y − Ũ λ with (I + H̄ W̄ᵀ Ũ) λ = H̄ W̄ᵀ y, H̄ block-diagonal per vehicle.
       wy.head(nc).noalias() = W.leftCols(nc).transpose() * y;
       apply_H(wy, s_rhs);
-      const bool same_set = nc == cap_n && std::equal(owner.begin(), owner.begin() + nc, cap_owner.begin());
-      bool solved = false;
-      if (same_set && !refresh_next) {
-        // The capacitance matrix changes little from step to step (the contacts move by VΔt):
-        // refine with the factors of a recent one, the exact matrix applied matrix-free.
-        lam.head(nc) = s_rhs.head(nc);
-        lu_solve(Cap, nc, piv, lam.head(nc));
-        const double target = kCapacitanceTolerance * std::max(s_rhs.head(nc).norm(), 1e-300);
-        for (int it = 0; it < kMaxRefinements; ++it) {
-          tmp_m.noalias() = Ut.leftCols(nc) * lam.head(nc);
-          wy.head(nc).noalias() = W.leftCols(nc).transpose() * tmp_m;
-          apply_H(wy, resid);
-          resid.head(nc) = s_rhs.head(nc) - lam.head(nc) - resid.head(nc);
-          ++res.capacitance_iterations;
-          if (resid.head(nc).norm() <= target) {
-            solved = true;
-            refresh_next = it >= 7;  // a sweep costs ~1/30 of a factorisation
-            break;
-          }
-          lu_solve(Cap, nc, piv, resid.head(nc));
-          lam.head(nc) += resid.head(nc);
-        }
-      }
-      if (!solved) {  // factor the exact capacitance matrix of this step
-        P.topLeftCorner(nc, nc).noalias() = W.leftCols(nc).transpose() * Ut.leftCols(nc);
-        for (const VehicleRun& r : runs)
-          if (r.ncols > 0)
-            Cap.block(r.col0, 0, r.ncols, nc).noalias() =
-                r.Hbar.topLeftCorner(r.ncols, r.ncols).lazyProduct(P.block(r.col0, 0, r.ncols, nc));
-        Cap.topLeftCorner(nc, nc).diagonal().array() += 1.0;
-        lu_factor(Cap, nc, piv);
-        ++res.capacitance_factorisations;
-        cap_n = nc;
-        std::copy(owner.begin(), owner.begin() + nc, cap_owner.begin());
-        refresh_next = false;
-        lam.head(nc) = s_rhs.head(nc);
-        lu_solve(Cap, nc, piv, lam.head(nc));
-      }
+      solve_capacitance(nc);
       qn = y;
       qn.noalias() -= Ut.leftCols(nc) * lam.head(nc);
     } else {
       qn = y;
+    }
+    if (in_ramp) {
+      // The step's equation with the ramped aeroelastic terms, (A − D) q = b + F0, by fixed point
+      // on D from the predictor: q ← q + S D (q − q_prev), S the step's solve (A_b⁻¹ and the
+      // capacitance correction). Contraction ≈ ‖(Δt/2) C_ae + (Δt²/4) K_ae‖: a few sweeps.
+      const double rr = buffeting::wind_ramp_factor(t, dw->ramp_s);
+      q_prev = q_pred;
+      bool converged = false;
+      for (int it = 0; it < kMaxRampSweeps && !converged; ++it) {
+        dq = qn - q_prev;
+        dforce.noalias() = ((1 - rr) * a1) * (dw->C_ae * dq);
+        dforce.noalias() += (1 - rr * rr) * (dw->K_ae * dq);
+        dqn.noalias() = Abinv * dforce;
+        if (coupled && nc > 0) {
+          wy.head(nc).noalias() = W.leftCols(nc).transpose() * dqn;
+          apply_H(wy, s_rhs);
+          solve_capacitance(nc);
+          dqn.noalias() -= Ut.leftCols(nc) * lam.head(nc);
+        }
+        q_prev = qn;
+        qn += dqn;
+        converged = dqn.norm() <= kRampTolerance * std::max(qn.norm(), 1e-300);
+      }
+      if (!converged)
+        throw std::runtime_error(fmt::format(
+            "vbi: at t = {:.6g} s inside the wind ramp the aeroelastic terms do not converge in {} sweeps "
+            "(too strong for dt_s = {:.3g} s): reduce dt_s",
+            t, kMaxRampSweeps, dt));
     }
 
     // Vehicles from the new bridge state; Newmark updates.

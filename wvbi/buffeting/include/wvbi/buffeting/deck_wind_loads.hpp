@@ -34,8 +34,9 @@ struct DeckForceOptions {
   double air_density_kg_m3 = 1.225;
   // Multiplies every deck wind force: mean, buffeting and self-excited (paper Sect. 6, ×7).
   double force_scale = 1.0;
-  // The excitation (mean + buffeting) grows linearly from 0 to full over [0, ramp_s] (paper
-  // Sect. 5.3: 10 s). C_ae, K_ae stay constant (they are the LQS terms at the full mean wind).
+  // The wind speed grows linearly from 0 to full over [0, ramp_s] (paper Sect. 5.3: 10 s): Q is
+  // scaled by r², and ModalWindLoads::ramp_s tells the integrator to apply r C_ae, r² K_ae
+  // (modal_wind_loads.hpp).
   double ramp_s = 0.0;
   bool buffeting = true;     // false: Q holds the mean forces only (u = w = 0)
   bool self_excited = true;  // false: C_ae = K_ae = 0

@@ -12,7 +12,10 @@
 // coalesce) and is the scheme the coupled vehicle–bridge solver uses, whose matrices change.
 //
 // The m × m system S = I + (Δt/2)(C+C_ae) + (Δt/2)²(K+K_ae) is factored once; every step is
-// one m × 2m matrix–vector product plus O(m) work, with no allocation. The force terms for
+// one m × 2m matrix–vector product plus O(m) work, with no allocation. Inside a wind ramp
+// (loads.ramp_s > 0) the aeroelastic terms are r C_ae and r² K_ae with r = t / ramp_s, so those
+// steps refactor S with the matrices of the step's end (the same trapezoidal rule, each end with
+// its own matrices; still A-stable and second order). The force terms for
 // all steps are blocked matrix products, and q̈ is recovered at the end by two products.
 
 #include <Eigen/Core>
