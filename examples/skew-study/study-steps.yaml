@@ -49,6 +49,8 @@ steps:
     kind: modal
     model: ../long-bridge/long_bridge.inp
     fmax_hz: 5.0                 # modes up to 5 Hz (84 in this model; the paper has 74)
+    dominant_set: DECK           # each mode's dominant motion (lateral, vertical, ...) from the deck's
+                                 # motion, as examples/long-bridge/README.md classifies it, not the piers'
   aero:                          # sections A, B, C along the deck (Sect. 5.3, Fig. 6b)
     # The TABLES ARE ILLUSTRATIVE (examples/aero/README.md): shaped like a twin-box deck's, not
     # the paper's CFD values, which it does not print. alpha_s = 0 is assumed.

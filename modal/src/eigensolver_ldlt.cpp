@@ -347,6 +347,9 @@ void ShiftedFactor::sweep(double* y) const {
     }
   }
   for (int c = 0; c < R; ++c) p1[c] = p2[c] = p3[c] = 0;
+  // The carry below is the forward sweep's, written out again on purpose: as a shared inline
+  // helper GCC 12 allocates this hot loop's registers differently (786 lines of disassembly
+  // change), and that is not worth a benchmark-unverified risk for 8 lines.
   for (int j = n - 1; j >= 0; --j) {  // Lᵀ x = D⁻¹ z, column by column
     int p = Lp[j];
     const int e = Lp[j + 1];
