@@ -236,3 +236,43 @@ defaults:
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_CASE(a_task_count_that_would_wrap_64_bits_is_refused) {
+  // 4 axes of 2^16 values: the product is 2^64, which wraps to 0 in a size_t.
+  Scratch s;
+  const auto f = s.write("p.yaml", R"(pipeline: wrap
+seed: 1
+matrix:
+  a: {range: [1, 65536]}
+  b: {range: [1, 65536]}
+  c: {range: [1, 65536]}
+  d: {range: [1, 65536]}
+steps:
+  w: {kind: echo, text: "$a-$b-$c-$d"}
+)");
+  Diagnostics d;
+  const Pipeline p = load_pipeline(f, test::echo_registry(), d);
+  const std::string m = all_messages(d);
+  BOOST_TEST_MESSAGE(m);
+  BOOST_TEST(has(m, f.string() + ":9:3: error: step 'w' expands to 1.84e+19 tasks: the pipeline would exceed 1000000 tasks"));
+  BOOST_TEST(p.tasks.empty());
+}
+
+BOOST_AUTO_TEST_CASE(a_lower_task_limit_is_honoured) {
+  Scratch s;
+  const auto f = s.write("p.yaml", R"(pipeline: cap
+seed: 1
+matrix:
+  a: {range: [1, 30]}
+steps:
+  w: {kind: echo, text: "$a"}
+)");
+  Diagnostics d;
+  (void)load_pipeline(f, test::echo_registry(), d, 20);
+  const std::string m = all_messages(d);
+  BOOST_TEST_MESSAGE(m);
+  BOOST_TEST(has(m, "step 'w' expands to 30 tasks: the pipeline would exceed 20 tasks"));
+  Diagnostics ok;
+  BOOST_TEST(load_pipeline(f, test::echo_registry(), ok).tasks.size() == 30u);
+  BOOST_TEST(!ok.has_errors());
+}

@@ -4,11 +4,13 @@
 
 #include <algorithm>
 #include <functional>
+#include <malloc.h>
 #include <set>
 
 #include "loader_detail.hpp"
 #include "substitute.hpp"
 #include "meshio/config_reader.hpp"
+#include "meshio/memory_budget.hpp"
 
 namespace wvbi::workflows::pipeline::detail {
 
@@ -206,25 +208,64 @@ void merge_unique(Diagnostics& into, const Diagnostics& from, std::set<std::stri
   }
 }
 
+// Bytes of the heap in use (glibc's counters; 0 under sanitizers, whose allocator does not keep
+// them: the estimate then falls back to kMinTaskBytes).
+std::size_t heap_in_use() {
+  const struct mallinfo2 mi = mallinfo2();
+  return mi.uordblks + mi.hblkhd;
+}
+// The least a task is assumed to take (its id, assignment, parameters and parsed config).
+constexpr double kMinTaskBytes = 2048;
+
 }  // namespace
 
-void expand_tasks(Pipeline& p, Diagnostics& diag, NodeArena& arena, const ForeignKeys& foreign) {
-  constexpr std::size_t kMaxTasks = 1000000;
+void expand_tasks(Pipeline& p, Diagnostics& diag, NodeArena& arena, const ForeignKeys& foreign,
+                  std::size_t max_tasks) {
   std::set<std::string> seen_messages;
   const Matrix& m = p.matrix;
   for (std::size_t s = 0; s < p.steps.size(); ++s) {
     Step& st = p.steps[s];
     const auto& foreign_keys = foreign_keys_of(foreign, st.name);
+    // The product of the step's axis sizes, stopped before it can wrap (5 axes of 10⁵ values
+    // overflow 64 bits, and some products wrap to small numbers).
     std::size_t count = 1;
-    for (std::size_t a : st.axes) count *= m.axes[a].size;
-    if (p.tasks.size() + count > kMaxTasks) {
+    double count_d = 1;  // the same product in floating point, for the message
+    bool too_many = false;
+    for (std::size_t a : st.axes) {
+      const std::size_t n = m.axes[a].size;
+      count_d *= static_cast<double>(n);
+      if (n != 0 && count > max_tasks / n) too_many = true;
+      else count *= n;
+    }
+    if (too_many || p.tasks.size() + count > max_tasks) {
       diag.error(st.where, fmt::format("step '{}' expands to {} tasks: the pipeline would exceed "
                                        "{} tasks",
-                                       st.name, count, kMaxTasks));
+                                       st.name,
+                                       too_many ? fmt::format("{:.3g}", count_d) : std::to_string(count),
+                                       max_tasks));
       return;
     }
     std::vector<std::size_t> axis_index(m.axes.size(), 0);
+    // Memory: measured on the step's second task (the first may fill one-time caches), then
+    // the rest are refused up front if they cannot fit (issue 10: a clean error with both
+    // figures, not the OOM killer after minutes of expansion).
+    std::size_t heap_before = 0;
     for (std::size_t k = 0; k < count; ++k) {
+      if (k == 1) heap_before = heap_in_use();
+      if (k == 2) {
+        const double per_task = std::max(static_cast<double>(heap_in_use()) -
+                                             static_cast<double>(heap_before), kMinTaskBytes);
+        const double need = per_task * static_cast<double>(count - 2);
+        const double have = meshio::available_memory_bytes();
+        if (need > have) {
+          diag.error(st.where, fmt::format(
+              "step '{}' expands to {} tasks, which need about {} of memory to plan ({} each, "
+              "measured), more than the {} available: split the matrix into several pipelines",
+              st.name, count, meshio::memory_text(need), meshio::memory_text(per_task),
+              meshio::memory_text(have)));
+          return;
+        }
+      }
       // Decode k (row-major over st.axes).
       std::size_t rest = k;
       for (auto it = st.axes.rbegin(); it != st.axes.rend(); ++it) {

@@ -111,7 +111,8 @@ void load_sources(const fs::path& file, bool is_main, std::vector<fs::path>& sta
 
 }  // namespace
 
-Pipeline load_pipeline(const fs::path& file_arg, const StageRegistry& stages, Diagnostics& diag) {
+Pipeline load_pipeline(const fs::path& file_arg, const StageRegistry& stages, Diagnostics& diag,
+                       std::size_t max_tasks) {
   Pipeline p;
   p.file = fs::absolute(file_arg).lexically_normal();
   const std::string file = file_arg.string();
@@ -270,7 +271,7 @@ Pipeline load_pipeline(const fs::path& file_arg, const StageRegistry& stages, Di
   }
 
   detail::order_steps(steps, p, diag, arena, foreign);
-  detail::expand_tasks(p, diag, arena, foreign);
+  detail::expand_tasks(p, diag, arena, foreign, max_tasks);
   return p;
 }
 

@@ -19,6 +19,7 @@ config::NodeOrigins origins_of(const YAML::Node& params,
 void order_steps(std::vector<Step>& steps, Pipeline& p, Diagnostics& diag, NodeArena& arena,
                  const ForeignKeys& foreign);
 // Expands every step over its matrix axes and runs the stage's parse() on each task.
-void expand_tasks(Pipeline& p, Diagnostics& diag, NodeArena& arena, const ForeignKeys& foreign);
+void expand_tasks(Pipeline& p, Diagnostics& diag, NodeArena& arena, const ForeignKeys& foreign,
+                  std::size_t max_tasks);
 
 }  // namespace wvbi::workflows::pipeline::detail

@@ -68,10 +68,16 @@ struct Pipeline {
   const Step& step_of(const Task& t) const { return steps[t.step]; }
 };
 
+// The most tasks a pipeline may expand to. Within it, the expansion also refuses, before it
+// allocates them, more tasks than the memory available can hold (each task keeps its own
+// parameters: about 50 KB for a crossing of the skew study).
+inline constexpr std::size_t kMaxPipelineTasks = 1000000;
+
 // Reads and validates `file`; every error and warning goes into `diag`. The returned pipeline is
-// only meaningful when !diag.has_errors().
+// only meaningful when !diag.has_errors(). `max_tasks` lowers the task limit (the fuzz harness
+// keeps each input's work bounded with it).
 Pipeline load_pipeline(const std::filesystem::path& file, const StageRegistry& stages,
-                       Diagnostics& diag);
+                       Diagnostics& diag, std::size_t max_tasks = kMaxPipelineTasks);
 
 // load_pipeline + throw SourceError if there were errors; warnings are logged.
 Pipeline load_pipeline_or_throw(const std::filesystem::path& file, const StageRegistry& stages);
