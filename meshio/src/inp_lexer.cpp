@@ -327,10 +327,16 @@ void LineStream::unread(const Line& line) {
 LineStream::Position LineStream::position() const {
   Position p{frames_};
   if (has_pending_) {
-    // Step back over the pending line so a later seek re-reads it.
-    auto& top = p.frames.back();
-    top.offset = pending_.offset;
-    top.line = pending_.number - 1;
+    // Step back over the pending line so a later seek re-reads it. Its file may have been
+    // left already (a keyword line ending in ',' at the end of the input looks ahead for its
+    // continuation and pops the last frame): then a frame of its own re-reads it from there.
+    if (!p.frames.empty() && p.frames.back().file == pending_.file) {
+      auto& top = p.frames.back();
+      top.offset = pending_.offset;
+      top.line = pending_.number - 1;
+    } else {
+      p.frames.push_back({pending_.file, pending_.offset, pending_.number - 1});
+    }
   }
   return p;
 }

@@ -501,3 +501,18 @@ BOOST_AUTO_TEST_CASE(an_include_cycle_is_an_error) {
                       "itself?)");
   }
 }
+
+BOOST_AUTO_TEST_CASE(an_instance_followed_by_a_keyword_continued_past_the_end) {
+  // Found by fuzz_inp (tests/data/fuzz/inp/instance_before_trailing_keyword_comma.inp): the
+  // last line '*STEP,' looks ahead for its continuation, which leaves the file, and *INSTANCE
+  // then asked the stream for its position with no file open: a segfault in release builds.
+  const std::string deck = "*PART, NAME=P\n*NODE\n1, 0, 0, 0\n*END PART\n*ASSEMBLY, NAME=A\n"
+                           "*INSTANCE, NAME=I, PART=P\n1., 2., 3.\n*STEP,\n";
+  try {
+    parse_inp_string(deck, "cut.inp");
+    BOOST_ERROR("expected SourceError");
+  } catch (const SourceError& e) {
+    BOOST_TEST_MESSAGE(e.what());
+    BOOST_TEST(std::string(e.what()).find("cut.inp:6:1: error: missing *END INSTANCE") != std::string::npos);
+  }
+}
