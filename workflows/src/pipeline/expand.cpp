@@ -246,16 +246,22 @@ void expand_tasks(Pipeline& p, Diagnostics& diag, NodeArena& arena, const Foreig
       return;
     }
     std::vector<std::size_t> axis_index(m.axes.size(), 0);
-    // Memory: measured on the step's second task (the first may fill one-time caches), then
-    // the rest are refused up front if they cannot fit (issue 10: a clean error with both
-    // figures, not the OOM killer after minutes of expansion).
+    // Memory: the heap taken by the step's tasks 2..9 (the first may fill one-time caches), per
+    // task, and the rest refused up front if they cannot fit (issue 10: a clean error with both
+    // figures, not the OOM killer after minutes of expansion). The task vectors are reserved
+    // first, so that their growth is not mistaken for the tasks'.
+    p.tasks.reserve(p.tasks.size() + count);
+    st.tasks.reserve(st.tasks.size() + count);
+    constexpr std::size_t kProbeFrom = 1, kProbeTo = 9;
     std::size_t heap_before = 0;
     for (std::size_t k = 0; k < count; ++k) {
-      if (k == 1) heap_before = heap_in_use();
-      if (k == 2) {
-        const double per_task = std::max(static_cast<double>(heap_in_use()) -
-                                             static_cast<double>(heap_before), kMinTaskBytes);
-        const double need = per_task * static_cast<double>(count - 2);
+      if (k == kProbeFrom) heap_before = heap_in_use();
+      if (k == kProbeTo) {
+        const double per_task = std::max((static_cast<double>(heap_in_use()) -
+                                          static_cast<double>(heap_before)) /
+                                             static_cast<double>(kProbeTo - kProbeFrom),
+                                         kMinTaskBytes);
+        const double need = per_task * static_cast<double>(count - kProbeTo);
         const double have = meshio::available_memory_bytes();
         if (need > have) {
           diag.error(st.where, fmt::format(
