@@ -1,5 +1,6 @@
 // .inp reader: *NODE, *ELEMENT, *NSET, *ELSET.
 #include <algorithm>
+#include <cstdint>
 
 #include "meshio/huge_pages.hpp"
 #include "inp_reader_impl.hpp"
@@ -7,6 +8,10 @@
 namespace wvbi::meshio::inp {
 
 namespace {
+
+// The most members a *NSET / *ELSET may hold (GENERATE ranges count one per id): ten times the
+// largest bridge model of the benchmarks' family, far below what fills the memory.
+constexpr std::uint64_t kMaxSetMembers = 10000000;
 
 struct ElementType {
   const char* name;
@@ -229,7 +234,20 @@ void Reader::on_set(const KeywordLine& k, bool node_set) {
                        std::to_string(a) + ", " + std::to_string(b) + ", " + std::to_string(step));
         continue;
       }
-      for (std::int64_t i = a; i <= b; i += step) members.push_back(i + offset);
+      // The count in unsigned arithmetic (b − a may not fit an int64, and i += step could wrap
+      // past b), and a bound: a 5-line deck asking for ids 1..2e9 took 75 s and 17 GB.
+      const std::uint64_t count =
+          (static_cast<std::uint64_t>(b) - static_cast<std::uint64_t>(a)) / static_cast<std::uint64_t>(step) + 1;
+      if (count > kMaxSetMembers - std::min<std::uint64_t>(members.size(), kMaxSetMembers)) {
+        diag.error(line.at(fields[1].column),
+                   "GENERATE " + std::to_string(a) + ", " + std::to_string(b) + ", " + std::to_string(step) +
+                       " gives " + std::to_string(count) + " ids: a set holds at most " +
+                       std::to_string(kMaxSetMembers) + " members");
+        continue;
+      }
+      members.reserve(members.size() + count);
+      for (std::uint64_t j = 0; j < count; ++j)
+        members.push_back(a + static_cast<std::int64_t>(j) * step + offset);
       continue;
     }
     for (const Field& f : fields) {

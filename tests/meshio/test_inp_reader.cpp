@@ -516,3 +516,19 @@ BOOST_AUTO_TEST_CASE(an_instance_followed_by_a_keyword_continued_past_the_end) {
     BOOST_TEST(std::string(e.what()).find("cut.inp:6:1: error: missing *END INSTANCE") != std::string::npos);
   }
 }
+
+BOOST_AUTO_TEST_CASE(a_generate_range_is_bounded_and_never_wraps) {
+  // Found by the fuzz_inp campaign (a timeout): ids 1..2e9 took 75 s and 17 GB; a range ending
+  // at INT64_MAX made `i += step` wrap past the end.
+  for (const char* range : {"1, 2000000000, 1", "9223372036854775000, 9223372036854775807, 1",
+                            "-9223372036854775807, 9223372036854775807, 3"}) {
+    const std::string deck = std::string("*NODE\n1, 0, 0, 0\n2, 1, 0, 0\n*NSET, NSET=ALL, GENERATE\n") + range + "\n";
+    try {
+      parse_inp_string(deck, "gen.inp");
+      BOOST_TEST(std::string(range).starts_with("9223372036854775000"), range);  // 808 ids: accepted
+    } catch (const SourceError& e) {
+      BOOST_TEST_MESSAGE(e.what());
+      BOOST_TEST(std::string(e.what()).find("a set holds at most 10000000 members") != std::string::npos, range);
+    }
+  }
+}
