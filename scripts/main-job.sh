@@ -2,7 +2,7 @@
 # The README's main job: installs what is missing, builds the Release binary and runs the
 # paper's skew-angle study on the reference long bridge (examples/skew-study): by default the
 # small variant (3 angles x 2 records, about a minute), with --full the whole study (19 angles x
-# 10 records of 600-s wind; see docs/performance.md for its time and ~30 GB of wind fields).
+# 10 records of 600-s wind; see docs/performance.md for its time and ~34 GB of wind fields).
 # Prints the per-angle risk table, where every result went and where the report page is.
 #   scripts/main-job.sh [--full]
 set -euo pipefail
