@@ -124,16 +124,13 @@ ModalResponse integrate_newmark(const Eigen::VectorXd& omega_rad_s, const Eigen:
     r.qdd.middleCols(c0, nc).noalias() -= Ct * r.qd.middleCols(c0, nc);
     r.qdd.middleCols(c0, nc).noalias() -= Kt * r.q.middleCols(c0, nc);
   });
-  if (ramp_steps > 0) {
-    Eigen::MatrixXd Ck(m, m), Kk(m, m);
+  // On the ramp's columns the aeroelastic terms were r C_ae, r² K_ae, not the full-wind ones.
+  if (ramp_steps > 0)
     for (Eigen::Index k = 0; k <= ramp_steps; ++k) {
-      ramped(k, Ck, Kk);  // undo the full-wind terms, apply the ramped ones
-      r.qdd.col(k).noalias() += Ct * r.qd.col(k);
-      r.qdd.col(k).noalias() -= Ck * r.qd.col(k);
-      r.qdd.col(k).noalias() += Kt * r.q.col(k);
-      r.qdd.col(k).noalias() -= Kk * r.q.col(k);
+      const double rr = wind_ramp_factor(static_cast<double>(k) * loads.dt_s, loads.ramp_s);
+      r.qdd.col(k).noalias() += (1 - rr) * (loads.C_ae * r.qd.col(k));
+      r.qdd.col(k).noalias() += (1 - rr * rr) * (loads.K_ae * r.q.col(k));
     }
-  }
   return r;
 }
 

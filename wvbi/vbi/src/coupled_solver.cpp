@@ -203,7 +203,7 @@ RunResult run_coupled(const Scenario& sc, const SolverOptions& opt) {
 
   Eigen::VectorXd q = Eigen::VectorXd::Zero(m), qd = Eigen::VectorXd::Zero(m), qdd = Eigen::VectorXd::Zero(m);
   Eigen::VectorXd Qt = Eigen::VectorXd::Zero(m), Rb(m), ahat_b(m), vhat_b(m), y(m), qn(m);
-  Eigen::VectorXd q_pred(m), q_prev(m), dq(m), dforce(m), dqn(m);  // the wind ramp's sweeps
+  Eigen::VectorXd q_pred(m), qd_pred(m), q_prev(m), dq(m), dforce(m), dqn(m);  // the wind ramp's sweeps
   auto deck_load = [&](double t, Eigen::VectorXd& out) {
     if (!dw) return out.setZero(), void();
     if (dw->Q.cols() == 1) return out = dw->Q.col(0), void();
@@ -213,12 +213,9 @@ RunResult run_coupled(const Scenario& sc, const SolverOptions& opt) {
     const double f = s - i;
     out = (1 - f) * dw->Q.col(k) + f * dw->Q.col(k + 1);
   };
-  if (dw && opt.bridge_static_start) {
-    deck_load(0.0, Qt);
-    q = Kb.partialPivLu().solve(Qt);
-  }
-  // The initial acceleration of the bridge from its equation (0 in static equilibrium).
   deck_load(0.0, Qt);
+  if (dw && opt.bridge_static_start) q = Kb.partialPivLu().solve(Qt);
+  // The initial acceleration of the bridge from its equation (0 in static equilibrium).
   qdd = Qt;
   qdd.noalias() -= Kb * q;
 
@@ -296,14 +293,14 @@ RunResult run_coupled(const Scenario& sc, const SolverOptions& opt) {
     Rb = Qt + ahat_b;
     Rb.noalias() += Cb * vhat_b;
     const bool in_ramp = dw && t < dw->ramp_s;
+    const double rr = in_ramp ? buffeting::wind_ramp_factor(t, dw->ramp_s) : 1.0;
     if (in_ramp) {
       // Inside the wind ramp the aeroelastic terms are r C_ae, r² K_ae (modal_wind_loads.hpp);
       // Cb, Kb hold the full-wind ones, so their surplus F(q) = (1 − r) C_ae q̇ + (1 − r²) K_ae q,
       // q̇ = a1 q − v̂, enters as a load: here at the predictor, then solved for below.
-      const double rr = buffeting::wind_ramp_factor(t, dw->ramp_s);
       q_pred = q + dt * qd + (0.5 * dt * dt) * qdd;
-      dq = a1 * q_pred - vhat_b;
-      Rb.noalias() += (1 - rr) * (dw->C_ae * dq);
+      qd_pred = a1 * q_pred - vhat_b;
+      Rb.noalias() += (1 - rr) * (dw->C_ae * qd_pred);
       Rb.noalias() += (1 - rr * rr) * (dw->K_ae * q_pred);
     }
     y.noalias() = Abinv * Rb;
@@ -420,21 +417,21 @@ RunResult run_coupled(const Scenario& sc, const SolverOptions& opt) {
     res.max_coupled_contacts = std::max(res.max_coupled_contacts, ncontacts);
     res.max_coupled_columns = std::max(res.max_coupled_columns, nc);
 
-    if (coupled && nc > 0) {
-      // q = y − Ũ λ with (I + H̄ W̄ᵀ Ũ) λ = H̄ W̄ᵀ y, H̄ block-diagonal per vehicle.
-      wy.head(nc).noalias() = W.leftCols(nc).transpose() * y;
+    // v ← v − Ũ λ with (I + H̄ W̄ᵀ Ũ) λ = H̄ W̄ᵀ v, H̄ block-diagonal per vehicle: the contacts'
+    // share of the step's solve, once A_b⁻¹ has been applied.
+    auto contact_correction = [&](Eigen::VectorXd& v) {
+      if (!coupled || nc == 0) return;
+      wy.head(nc).noalias() = W.leftCols(nc).transpose() * v;
       apply_H(wy, s_rhs);
       solve_capacitance(nc);
-      qn = y;
-      qn.noalias() -= Ut.leftCols(nc) * lam.head(nc);
-    } else {
-      qn = y;
-    }
+      v.noalias() -= Ut.leftCols(nc) * lam.head(nc);
+    };
+    qn = y;
+    contact_correction(qn);
     if (in_ramp) {
       // The step's equation with the ramped aeroelastic terms, (A − D) q = b + F0, by fixed point
       // on D from the predictor: q ← q + S D (q − q_prev), S the step's solve (A_b⁻¹ and the
       // capacitance correction). Contraction ≈ ‖(Δt/2) C_ae + (Δt²/4) K_ae‖: a few sweeps.
-      const double rr = buffeting::wind_ramp_factor(t, dw->ramp_s);
       q_prev = q_pred;
       bool converged = false;
       for (int it = 0; it < kMaxRampSweeps && !converged; ++it) {
@@ -442,12 +439,7 @@ RunResult run_coupled(const Scenario& sc, const SolverOptions& opt) {
         dforce.noalias() = ((1 - rr) * a1) * (dw->C_ae * dq);
         dforce.noalias() += (1 - rr * rr) * (dw->K_ae * dq);
         dqn.noalias() = Abinv * dforce;
-        if (coupled && nc > 0) {
-          wy.head(nc).noalias() = W.leftCols(nc).transpose() * dqn;
-          apply_H(wy, s_rhs);
-          solve_capacitance(nc);
-          dqn.noalias() -= Ut.leftCols(nc) * lam.head(nc);
-        }
+        contact_correction(dqn);
         q_prev = qn;
         qn += dqn;
         converged = dqn.norm() <= kRampTolerance * std::max(qn.norm(), 1e-300);
