@@ -1,6 +1,7 @@
 // .inp reader: *PART (skimmed, then replayed per instance), *ASSEMBLY and *INSTANCE placement.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "inp_reader_impl.hpp"
 
@@ -105,12 +106,28 @@ void Reader::on_instance(const KeywordLine& k) {
     std::int64_t max_id = 0;
     for (const auto& [n, p] : parts) max_id = std::max(max_id, p.max_id);
     instance_stride = 10;
-    while (instance_stride <= max_id) instance_stride *= 10;
+    while (instance_stride <= max_id) {
+      if (instance_stride > std::numeric_limits<std::int64_t>::max() / 20) {  // x 10 leaves no room for 2
+        diag.error(k.at(), "part ids up to " + std::to_string(max_id) +
+                               " leave no room to number the nodes and elements of instances "
+                               "(instance i adds i * 10^k to a part's ids; ids must stay below 9.2e18)");
+        return abandon();
+      }
+      instance_stride *= 10;
+    }
+  }
+  // Instance i's ids reach (i + 1) * stride - 1: that must fit in 64 bits.
+  const auto index = static_cast<std::int64_t>(instance_offsets.size() + 1);
+  if (index >= std::numeric_limits<std::int64_t>::max() / instance_stride) {
+    diag.error(k.at(), "too many instances for the parts' id range (instance " + std::to_string(index) +
+                           " would number its ids from " + std::to_string(instance_stride) + " x " +
+                           std::to_string(index) + ", beyond 64 bits)");
+    return abandon();
   }
   Instance inst;
   inst.name = name;
   inst.part = part_name;
-  inst.id_offset = instance_stride * static_cast<std::int64_t>(instance_offsets.size() + 1);
+  inst.id_offset = instance_stride * index;
   inst.where = k.at();
   // Data lines: translation; then rotation as axis point a, axis point b, angle in degrees.
   // Abaqus applies the translation first, then the rotation.

@@ -517,6 +517,37 @@ BOOST_AUTO_TEST_CASE(an_instance_followed_by_a_keyword_continued_past_the_end) {
   }
 }
 
+BOOST_AUTO_TEST_CASE(instance_numbering_never_overflows_64_bits) {
+  // Found by the fuzz_inp campaign (UBSan, tests/data/fuzz/inp/instance_part_ids_near_int64_max.inp):
+  // a part with a node id of 10^18 made the instance id stride (the power of ten above the
+  // largest id) overflow while it was searched for.
+  for (const char* id : {"1000000000000000000", "9000000000000000000"}) {
+    const std::string deck = std::string("*PART, NAME=P\n*NODE\n") + id +
+                             ", 0, 0, 0\n*END PART\n*ASSEMBLY, NAME=A\n*INSTANCE, NAME=I, PART=P\n"
+                             "*END INSTANCE\n*END ASSEMBLY\n";
+    try {
+      parse_inp_string(deck, "big.inp");
+      BOOST_ERROR("expected SourceError for id " << id);
+    } catch (const SourceError& e) {
+      BOOST_TEST_MESSAGE(e.what());
+      BOOST_TEST(std::string(e.what()).find("big.inp:6:1: error: part ids up to " + std::string(id) +
+                                            " leave no room") != std::string::npos);
+    }
+  }
+  // Ids of 10^17 leave room for 8 instances (stride 10^18): the 9th is refused, not wrapped.
+  std::string deck = "*PART, NAME=P\n*NODE\n100000000000000000, 0, 0, 0\n*END PART\n*ASSEMBLY, NAME=A\n";
+  for (int i = 1; i <= 9; ++i) deck += "*INSTANCE, NAME=I" + std::to_string(i) + ", PART=P\n*END INSTANCE\n";
+  deck += "*END ASSEMBLY\n";
+  try {
+    parse_inp_string(deck, "many.inp");
+    BOOST_ERROR("expected SourceError");
+  } catch (const SourceError& e) {
+    BOOST_TEST_MESSAGE(e.what());
+    BOOST_TEST(std::string(e.what()).find("error: too many instances for the parts' id range (instance 9") !=
+               std::string::npos);
+  }
+}
+
 BOOST_AUTO_TEST_CASE(a_generate_range_is_bounded_and_never_wraps) {
   // Found by the fuzz_inp campaign (a timeout): ids 1..2e9 took 75 s and 17 GB; a range ending
   // at INT64_MAX made `i += step` wrap past the end.
