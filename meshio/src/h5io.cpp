@@ -5,6 +5,8 @@
 #include "meshio/atomic_file.hpp"
 
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <stdexcept>
 #include <vector>
 
@@ -55,28 +57,90 @@ H5::H5File create_file(const std::string& path) {
   return guarded("cannot create '" + path + "'", [&] { return H5::H5File(path, H5F_ACC_TRUNC); });
 }
 
-OutputFile::OutputFile(std::string path) : path_(std::move(path)) {
+namespace {
+// File-image callbacks of the core driver (H5Pset_file_image_callbacks): the buffer is plain
+// malloc/realloc memory whose address and size OutputFile::Image tracks; at the driver's close
+// it is kept (not freed) for commit() to write. udata is the Image itself, shared, never copied.
+void* image_malloc(std::size_t size, H5FD_file_image_op_t, void* udata) {
+  auto* image = static_cast<OutputFile::Image*>(udata);
+  void* p = std::malloc(size);
+  if (p) image->data = p, image->size = size;  // the driver allocates its buffer once, at open
+  return p;
+}
+void* image_memcpy(void* dest, const void* src, std::size_t size, H5FD_file_image_op_t, void*) {
+  return std::memcpy(dest, src, size);
+}
+void* image_realloc(void* ptr, std::size_t size, H5FD_file_image_op_t, void* udata) {
+  auto* image = static_cast<OutputFile::Image*>(udata);
+  void* p = std::realloc(ptr, size);
+  if (p && (ptr == image->data || ptr == nullptr)) image->data = p, image->size = size;
+  return p;
+}
+herr_t image_free(void* ptr, H5FD_file_image_op_t op, void* udata) {
+  auto* image = static_cast<OutputFile::Image*>(udata);
+  if (ptr == image->data && op == H5FD_FILE_IMAGE_OP_FILE_CLOSE) {
+    image->driver_closed = true;
+    if (!image->orphaned) return 0;  // kept: ~OutputFile frees it
+    std::free(ptr);  // the OutputFile is gone and left this to the driver's close
+    delete image;
+    return 0;
+  }
+  if (ptr == image->data) image->data = nullptr, image->size = 0;
+  std::free(ptr);
+  return 0;
+}
+void* image_udata_copy(void* udata) { return udata; }
+herr_t image_udata_free(void*) { return 0; }
+}  // namespace
+
+OutputFile::OutputFile(std::string path) : path_(std::move(path)), image_(std::make_unique<Image>()) {
   file_ = guarded("cannot create '" + path_ + "'", [&] {
     H5::FileAccPropList fapl;
     if (H5Pset_fapl_core(fapl.getId(), std::size_t{1} << 20, /*backing_store=*/0) < 0)
       throw std::runtime_error("HDF5: cannot set the in-memory driver for '" + path_ + "'");
+    H5FD_file_image_callbacks_t callbacks{image_malloc,     image_memcpy,     image_realloc, image_free,
+                                          image_udata_copy, image_udata_free, image_.get()};
+    if (H5Pset_file_image_callbacks(fapl.getId(), &callbacks) < 0)
+      throw std::runtime_error("HDF5: cannot set the in-memory image callbacks for '" + path_ + "'");
+    // commit() closes the file for real, open groups and datasets included (their C++ handles
+    // then hold invalid ids, which their destructors skip): the buffer then holds the closed
+    // file, superblock flags cleared, and nothing writes to it afterwards.
+    if (H5Pset_fclose_degree(fapl.getId(), H5F_CLOSE_STRONG) < 0)
+      throw std::runtime_error("HDF5: cannot set the close degree for '" + path_ + "'");
     return H5::H5File(path_, H5F_ACC_TRUNC, H5::FileCreatPropList::DEFAULT, fapl);
   });
 }
 
+OutputFile::~OutputFile() {
+  const auto held = lock();
+  try {
+    file_.close();  // the last open object closes the file; then the driver is done with its buffer
+  } catch (...) {
+  }
+  if (image_->driver_closed) {
+    std::free(image_->data);
+  } else {
+    image_->orphaned = true;  // an object of the file outlives us: its close frees the buffer
+    image_.release();
+  }
+}
+
 void OutputFile::commit() {
-  std::vector<char> image;
+  std::size_t size = 0;
   guarded("cannot write '" + path_ + "'", [&] {
     file_.flush(H5F_SCOPE_GLOBAL);
-    const ssize_t n = H5Fget_file_image(file_.getId(), nullptr, 0);
+    const ssize_t n = H5Fget_file_image(file_.getId(), nullptr, 0);  // its size only, no copy
     if (n < 0) throw std::runtime_error("HDF5: cannot get the file image of '" + path_ + "'");
-    image.resize(static_cast<std::size_t>(n));
-    if (H5Fget_file_image(file_.getId(), image.data(), image.size()) != n)
-      throw std::runtime_error("HDF5: cannot get the file image of '" + path_ + "'");
+    size = static_cast<std::size_t>(n);
     file_.close();
     return 0;
   });
-  write_file_atomically(path_, std::string_view(image.data(), image.size()));
+  if (!image_->data || image_->size < size)
+    throw std::runtime_error(fmt::format("HDF5: the in-memory image of '{}' holds {} bytes, its file needs {}",
+                                         path_, image_->data ? image_->size : 0, size));
+  if (!image_->driver_closed)
+    throw std::runtime_error(fmt::format("HDF5: '{}' did not close (its in-memory image is incomplete)", path_));
+  write_file_atomically(path_, std::string_view(static_cast<const char*>(image_->data), size));
 }
 
 H5::H5File open_file(const std::string& path) {

@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <variant>
@@ -41,13 +42,26 @@ H5::H5File create_file(const std::string& path);
 // commit() through meshio/atomic_file.hpp: every byte reaches the disk through checked writes,
 // then fsync and one rename. A full disk gives a clean error naming the file, never a partial or
 // corrupt file, and the previous file at `path` stays whole. Not committed: nothing is written.
+// The driver's buffer is allocated through file-image callbacks and kept when the file closes,
+// so commit() writes it in place: no second copy of the image (133 MB for 100 modes of a
+// 166,000-DOF deck) is ever made.
 class OutputFile {
  public:
   explicit OutputFile(std::string path);
+  OutputFile(const OutputFile&) = delete;
+  OutputFile& operator=(const OutputFile&) = delete;
+  ~OutputFile();
   H5::H5File& file() { return file_; }
-  void commit();  // flush, take the image, close, write it atomically; throws naming the file
+  void commit();  // flush, close, write the driver's buffer atomically; throws naming the file
+  struct Image {  // the core driver's buffer, owned through the callbacks
+    void* data = nullptr;
+    std::size_t size = 0;
+    bool driver_closed = false;  // the driver has let go of `data`
+    bool orphaned = false;       // the OutputFile is gone: the driver's close frees all
+  };
  private:
   std::string path_;
+  std::unique_ptr<Image> image_;  // declared before file_: outlives the driver that fills it
   H5::H5File file_;
 };
 H5::H5File open_file(const std::string& path);  // read-only
