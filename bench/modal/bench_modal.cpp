@@ -285,7 +285,7 @@ int main(int argc, char** argv) {
       o.backend = backend;
       t = std::chrono::steady_clock::now();
       const double cpu0 = cpu_seconds();
-      const wvbi::modal::EigenResult eig = wvbi::modal::solve_eigenproblem(sys.K, sys.M, o);
+      wvbi::modal::EigenResult eig = wvbi::modal::solve_eigenproblem(sys.K, sys.M, o);
       const double solve_s = since(t);
       const double solve_cpu_s = cpu_seconds() - cpu0;
       t = std::chrono::steady_clock::now();
@@ -293,6 +293,7 @@ int main(int argc, char** argv) {
       wvbi::modal::BasisOptions bo;
       bo.threads = threads;
       const wvbi::modal::ModalBasis basis = wvbi::modal::make_modal_basis(model, sys, eig, bo);
+      eig.phi = Eigen::MatrixXd();  // as the modal stage does before writing
       const double post_s = since(t);
       const double post_cpu_s = cpu_seconds() - post_cpu0;
       // The outputs `wvbi modal` writes: the modal-basis HDF5 and the frequency CSV.

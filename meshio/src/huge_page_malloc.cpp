@@ -9,6 +9,7 @@
 
 #if defined(__linux__) && defined(__GLIBC__)
 #include <gnu/libc-version.h>
+#include <malloc.h>
 #include <unistd.h>
 #endif
 
@@ -52,7 +53,19 @@ bool huge_page_malloc_useful() {
 #endif
 }
 
+void keep_freed_memory_for_reuse() {
+#if defined(__linux__) && defined(__GLIBC__)
+  if (sanitized) return;
+  const char* opt_out = std::getenv("WVBI_MALLOC_REUSE");
+  if (opt_out && std::strcmp(opt_out, "0") == 0) return;
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 64 << 20);
+  mallopt(M_ARENA_MAX, 1);
+#endif
+}
+
 void use_huge_page_malloc(char** argv) {
+  keep_freed_memory_for_reuse();  // in this process and, after an exec, in its new image
 #if defined(__linux__) && defined(__GLIBC__)
   const char* current = std::getenv("GLIBC_TUNABLES");
   if (current && std::strstr(current, "glibc.malloc.hugetlb")) return;  // already set (or re-executed)

@@ -107,8 +107,16 @@ struct Solver {
     std::vector<WindowResult> out(windows.size());
     const Eigen::Index cap = basis_cap(pencil.size(), std::min<int>(options.threads, static_cast<int>(windows.size())));
     std::vector<LanczosWorkspace> workspace(static_cast<std::size_t>(std::max(options.threads, 1)));
+    // Largest windows first (clusters, which go to block runs, cost most), so that no long
+    // window starts last and leaves the other workers idle; results stay in window order and
+    // each window's seed is its index, so nothing depends on the order or the thread count.
+    std::vector<std::size_t> order(windows.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return windows[a].expected > windows[b].expected; });
     const auto t0 = Clock::now();
-    parallel_for(windows.size(), options.threads, [&](std::size_t i, std::size_t worker) {
+    parallel_for(windows.size(), options.threads, [&](std::size_t k, std::size_t worker) {
+      const std::size_t i = order[k];
       out[i] = solve_window(pencil, windows[i], options.tolerance, 1000003u * (i + 1), cap, workspace[worker]);
     });
     const double wall = seconds_since(t0);
@@ -260,6 +268,10 @@ struct Solver {
       tau = c.sigma_used;
       count_tau = c.below;
     }
+    // The probe missed some (clusters): that part of the spectrum is sliced properly, its
+    // windows solved together with those above τ (one parallel phase, so a cluster below τ
+    // overlaps the windows above it instead of holding up a phase of its own).
+    std::vector<Window> windows;
     if (count_tau == k && probe.lambda[k - 1] < tau && probe.lambda[k] >= tau) {
       Eigenpairs head;
       head.lambda = probe.lambda.head(k);
@@ -267,10 +279,10 @@ struct Solver {
       head.operator_applications = 0;
       add(std::move(head));
     } else {
-      // The probe missed some (clusters): slice that part of the spectrum properly.
-      run_windows(plan(-inf, 0, tau, count_tau));
+      windows = plan(-inf, 0, tau, count_tau);
     }
     if (count_tau >= N) {
+      if (!windows.empty()) run_windows(windows);
       result.sturm_lower = -inf;
       result.sturm_upper = tau;
       result.sturm_window_count = count_tau;
@@ -305,7 +317,9 @@ struct Solver {
         under = mid;
       }
     }
-    run_windows(plan(tau, count_tau, hi, count_hi));
+    const std::vector<Window> above = plan(tau, count_tau, hi, count_hi);
+    windows.insert(windows.end(), above.begin(), above.end());
+    run_windows(windows);
     result.sturm_lower = -inf;
     result.sturm_upper = hi;
     result.sturm_window_count = count_hi;

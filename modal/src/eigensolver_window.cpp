@@ -163,10 +163,12 @@ WindowResult solve_window(const ShiftedPencil& pencil, const Window& window, dou
   };
   // At the window's own shift while runs make progress: each locks the pairs nearest σ it
   // converged (a cluster of 100+ nearly equal eigenvalues takes one run per block of them);
-  // new shifts only once a run at σ finds nothing more.
+  // new shifts as soon as a run at σ finds nothing more (until 2026-12-25 two more runs at σ
+  // followed, with new random starts: on the decks of the family they never found anything and
+  // were up to 48 ms of a 16k deck's solve, the thread's tail).
   const long long max_attempts = 3 + window.expected / 2;
   for (int attempt = 0; attempt < max_attempts && found.count() < window.expected; ++attempt)
-    if (block_run(*factor, window.lo, window.hi, window.expected - found.count(), attempt) == 0 && attempt >= 2) break;
+    if (block_run(*factor, window.lo, window.hi, window.expected - found.count(), attempt) == 0) break;
   factor.reset();
   if (found.count() < window.expected) {
     // New shifts: bisect the window by Sturm counts down to the sub-windows that still miss

@@ -20,7 +20,18 @@ namespace wvbi {
 // tunable is not set yet, sets it and re-executes the program in place (same pid, arguments and
 // environment otherwise); docs/performance.md has what it costs and gains. Returns normally when nothing is to be done, under
 // AddressSanitizer, on exec failure, or with WVBI_HUGEPAGES=0 in the environment.
+// It also calls keep_freed_memory_for_reuse().
 void use_huge_page_malloc(char** argv);
+// glibc's defaults give blocks of 128 KiB to 32 MiB back to the kernel when they are freed
+// (munmap, or trimming the heap's top beyond twice the dynamic mmap threshold) and give each
+// thread its own arena, so the solver's per-window matrices of a few MB came back as fresh
+// pages, each zeroed by the kernel again: 21-25 % of a 16k deck's modal run, and of a 166k
+// deck's. This keeps them: blocks below 32 MiB come from the heap (M_MMAP_THRESHOLD), up to
+// 64 MiB of free heap top stays mapped (M_TRIM_THRESHOLD), one arena for all threads
+// (M_ARENA_MAX, so a block freed by one worker serves the next, and no per-thread heap holds
+// its own free memory). Figures in docs/performance.md ("Modal basis"). Call before any thread
+// starts; not under sanitizers; WVBI_MALLOC_REUSE=0 leaves glibc's defaults.
+void keep_freed_memory_for_reuse();
 // Whether this machine supports it (glibc, kernel THP mode, no sanitizer); the environment
 // (GLIBC_TUNABLES, WVBI_HUGEPAGES) is not considered.
 bool huge_page_malloc_useful();

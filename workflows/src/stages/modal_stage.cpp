@@ -199,7 +199,7 @@ class ModalStage final : public Stage {
     eo.threads = std::max(1, ctx.threads);
     eo.backend = c.solver;
     // Solver failures name the deck (the model's file), as the parser's errors do.
-    const modal::EigenResult eig = [&] {
+    modal::EigenResult eig = [&] {
       try {
         return modal::solve_eigenproblem(sys.K, sys.M, eo);
       } catch (const std::invalid_argument& e) {
@@ -218,6 +218,7 @@ class ModalStage final : public Stage {
     bo.dominant_set = c.dominant_set;
     bo.threads = eo.threads;
     modal::ModalBasis basis = modal::make_modal_basis(model, sys, eig, bo);
+    eig.phi = Eigen::MatrixXd();  // the basis holds the shapes now: 8 n m bytes less at the output's peak
     basis.model_path = c.model_as_written;
     basis.fmax_hz = req.fmax_hz;
     basis.num_modes = req.modes;
