@@ -3,8 +3,10 @@
 #include "modal/eigensolver.hpp"
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -114,10 +116,22 @@ struct Solver {
     std::iota(order.begin(), order.end(), std::size_t{0});
     std::stable_sort(order.begin(), order.end(),
                      [&](std::size_t a, std::size_t b) { return windows[a].expected > windows[b].expected; });
+    // Each worker takes windows until none is left, then frees its Krylov basis at once: a
+    // cluster solved last by one worker (the 180-span viaduct's, 10 s) does not hold the idle
+    // workers' bases too (100 MB each at 166,000 DOF).
     const auto t0 = Clock::now();
-    parallel_for(windows.size(), options.threads, [&](std::size_t k, std::size_t worker) {
-      const std::size_t i = order[k];
-      out[i] = solve_window(pencil, windows[i], options.tolerance, 1000003u * (i + 1), cap, workspace[worker]);
+    std::atomic<std::size_t> next{0};
+    parallel_for(parallel_workers(windows.size(), options.threads), options.threads, [&](std::size_t w) {
+      try {
+        for (std::size_t k = next++; k < windows.size(); k = next++) {
+          const std::size_t i = order[k];
+          out[i] = solve_window(pencil, windows[i], options.tolerance, 1000003u * (i + 1), cap, workspace[w]);
+        }
+      } catch (...) {
+        next = windows.size();  // the others stop after their current window
+        throw;
+      }
+      workspace[w].release();
     });
     const double wall = seconds_since(t0);
     double f = 0, l = 0;
@@ -215,9 +229,15 @@ struct Solver {
   // eigenpair below that bound is found by slicing and the lowest N kept.
   void lowest(long long N, double default_sigma) {
     const long long probe_size = std::min<long long>(N, std::max(8, modes_per_slice / 2));
+    const auto t_probe = Clock::now();
+    // Four converged pairs are enough for a first bound in a gap and the growth of N(λ): the
+    // probe runs alone, and insisting on all of probe_size (a rerun with twice the basis on
+    // decks whose lowest modes cluster) was 50-70 ms of a 16k viaduct's 0.2 s solve.
     const Eigenpairs probe = single_shift(default_sigma, probe_size + std::max<long long>(4, probe_size / 5),
-                                          std::min<Eigen::Index>(probe_size, pencil.size() - 2));
+                                          std::min<Eigen::Index>(std::min<long long>(probe_size, 3), pencil.size() - 2));
     const Eigen::Index got = probe.lambda.size();
+    spdlog::debug("eigensolver: probe of the lowest modes: {} pairs ({} solves, {:.3f} s)", got,
+                  probe.operator_applications, seconds_since(t_probe));
     if (got < 2) {
       // The bottom of the spectrum is too dense for the probe's bounded basis (hundreds of
       // nearly equal modes of identical spans): bracket the N lowest by Sturm counts alone,
@@ -319,6 +339,8 @@ struct Solver {
     }
     const std::vector<Window> above = plan(tau, count_tau, hi, count_hi);
     windows.insert(windows.end(), above.begin(), above.end());
+    spdlog::debug("eigensolver: {} modes bracketed by {} below {:.6g} Hz, {} windows ({:.3f} s since the probe)", N,
+                  count_hi, std::sqrt(std::max(hi, 0.0)) / (2 * M_PI), windows.size(), seconds_since(t_probe));
     run_windows(windows);
     result.sturm_lower = -inf;
     result.sturm_upper = hi;

@@ -45,6 +45,11 @@ struct LanczosSettings {
 class LanczosWorkspace {
  public:
   double* reserve(std::size_t doubles);  // at least that many; contents undefined
+  void release() {                       // gives the memory back (a worker with no more windows)
+    data_.reset();
+    size_ = 0;
+    std::vector<double>().swap(scratch);
+  }
   std::vector<double> scratch;           // the pencil's block products (ShiftedPencil::M_times)
 
  private:
