@@ -47,6 +47,18 @@ struct Solver {
     return c.below;
   }
 
+  // Sturm counts at several points, in parallel, each with the σ it was taken at.
+  std::vector<SturmCount> counts_at(const std::vector<double>& sigmas) {
+    const auto t0 = Clock::now();
+    std::vector<SturmCount> counts(sigmas.size());
+    parallel_for(sigmas.size(), options.threads,
+                 [&](std::size_t i) { counts[i] = sturm_count(pencil, sigmas[i]); });
+    result.timings.sturm_s += seconds_since(t0);
+    for (const auto& c : counts)
+      if (c.nudged) ++result.near_singular_shifts;
+    return counts;
+  }
+
   // Sturm counts at several points, in parallel.
   std::vector<long long> sturm_many(const std::vector<double>& sigmas) {
     const auto t0 = Clock::now();
@@ -224,127 +236,93 @@ struct Solver {
     result.sturm_window_count = count;
   }
 
-  // The N lowest: a small probe finds the bottom of the spectrum and its growth, from which an
-  // upper bound with at least N eigenvalues below it is bracketed by Sturm counts; then every
-  // eigenpair below that bound is found by slicing and the lowest N kept.
-  void lowest(long long N, double default_sigma) {
-    const long long probe_size = std::min<long long>(N, std::max(8, modes_per_slice / 2));
-    const auto t_probe = Clock::now();
-    // Four converged pairs are enough for a first bound in a gap and the growth of N(λ): the
-    // probe runs alone, and insisting on all of probe_size (a rerun with twice the basis on
-    // decks whose lowest modes cluster) was 50-70 ms of a 16k viaduct's 0.2 s solve.
-    const Eigenpairs probe = single_shift(default_sigma, probe_size + std::max<long long>(4, probe_size / 5),
-                                          std::min<Eigen::Index>(std::min<long long>(probe_size, 3), pencil.size() - 2));
-    const Eigen::Index got = probe.lambda.size();
-    spdlog::debug("eigensolver: probe of the lowest modes: {} pairs ({} solves, {:.3f} s)", got,
-                  probe.operator_applications, seconds_since(t_probe));
-    if (got < 2) {
-      // The bottom of the spectrum is too dense for the probe's bounded basis (hundreds of
-      // nearly equal modes of identical spans): bracket the N lowest by Sturm counts alone,
-      // then slice as usual.
-      double hi = 1e-8 * pencil.diagonal_scale(), under = -inf;
-      long long count_hi = sturm(hi);
-      for (int grow = 0; count_hi < N; ++grow) {
-        if (grow > 80) throw std::runtime_error("eigensolver: cannot bracket the requested modes");
-        under = hi;
-        hi *= 4;
-        count_hi = sturm(hi);
-      }
-      for (int step = 0; step < 8 && std::isfinite(under) && count_hi > N + N / 4 + 4; ++step) {
-        const double mid = std::sqrt(std::max(under, 1e-300) * hi);
-        const long long c = sturm(mid);
-        if (c >= N) {
-          hi = mid;
-          count_hi = c;
-        } else {
-          under = mid;
+  // The N lowest: an upper bound with at least N eigenvalues below it, bracketed by Sturm
+  // counts alone (one factorisation each, several at a time in parallel), then every
+  // eigenpair below it found by slicing and the lowest N kept. (Until 2026-12-25 a single-
+  // vector Lanczos probe found the bottom of the spectrum first: it ran on one thread, 1.05 s of
+  // a 166,000-DOF viaduct's 3 s, and its growth estimate put 221 eigenvalues below the bound
+  // for N = 100. A Sturm count there costs 2-3 ms.)
+  void lowest(long long N) {
+    const auto t0 = Clock::now();
+    const double scale = pencil.diagonal_scale();
+    const double zero_level = 1e-11 * scale;  // the rigid-body rounding cloud: no bound inside it
+    const int points = 3;  // per round, counted in parallel; fixed, so the bound never depends on the threads
+    // The largest point known to have fewer than N below it (-inf: none), and the smallest
+    // known to have at least N, with its count (at the Sturm count's own, possibly nudged σ).
+    double under = -inf, hi = 1e-8 * scale;
+    SturmCount at_hi = counts_at({hi})[0];
+    hi = at_hi.sigma_used;
+    if (at_hi.below >= N) {
+      // Down by factors of 4 until fewer than N are below (or the rigid-body level is reached).
+      for (int step = 0; step < 80; ++step) {
+        std::vector<double> xs;
+        for (int k = 1; k <= points; ++k) xs.push_back(hi / std::pow(4.0, k));
+        if (xs.back() <= zero_level) break;
+        const std::vector<SturmCount> c = counts_at(xs);
+        std::size_t k = 0;
+        while (k < c.size() && c[k].below >= N) {
+          hi = c[k].sigma_used;
+          at_hi = c[k];
+          ++k;
+        }
+        if (k < c.size()) {
+          under = c[k].sigma_used;
+          break;
         }
       }
-      result.notes.push_back("the probe of the lowest modes did not converge (a dense cluster at the bottom of "
-                             "the spectrum): the N lowest were bracketed by Sturm counts alone");
-      run_windows(plan(-inf, 0, hi, count_hi));
-      result.sturm_lower = -inf;
-      result.sturm_upper = hi;
-      result.sturm_window_count = count_hi;
-      return;
-    }
-    // A provisional bound between the probe's k-th and (k+1)-th eigenvalues.
-    // ... in a gap of the probe's eigenvalues (never between two copies of a repeated one,
-    // where the head would share an eigenvalue with the next window), moved off any
-    // eigenvalue by the Sturm count itself: its σ is the boundary.
-    Eigen::Index k = std::min<Eigen::Index>(static_cast<Eigen::Index>(probe_size), got - 1);
-    // (Rigid-body modes, |λ| within rounding of 0, count as one repeated eigenvalue.)
-    const double zero = 1e-10 * pencil.diagonal_scale();
-    while (k + 1 < got && (probe.lambda[k] - probe.lambda[k - 1] <= 1e-8 * std::abs(probe.lambda[k]) ||
-                           std::abs(probe.lambda[k]) <= zero))
-      ++k;
-    double tau = 0.5 * (probe.lambda[k - 1] + probe.lambda[k]);
-    long long count_tau = 0;
-    {
-      const auto t0 = Clock::now();
-      const SturmCount c = sturm_count(pencil, tau);
-      if (c.nudged) ++result.near_singular_shifts;
-      result.timings.sturm_s += seconds_since(t0);
-      tau = c.sigma_used;
-      count_tau = c.below;
-    }
-    // The probe missed some (clusters): that part of the spectrum is sliced properly, its
-    // windows solved together with those above τ (one parallel phase, so a cluster below τ
-    // overlaps the windows above it instead of holding up a phase of its own).
-    std::vector<Window> windows;
-    if (count_tau == k && probe.lambda[k - 1] < tau && probe.lambda[k] >= tau) {
-      Eigenpairs head;
-      head.lambda = probe.lambda.head(k);
-      head.phi = probe.phi.leftCols(k);
-      head.operator_applications = 0;
-      add(std::move(head));
     } else {
-      windows = plan(-inf, 0, tau, count_tau);
-    }
-    if (count_tau >= N) {
-      if (!windows.empty()) run_windows(windows);
-      result.sturm_lower = -inf;
-      result.sturm_upper = tau;
-      result.sturm_window_count = count_tau;
-      return;
-    }
-    // Growth of the counting function N(λ) ≈ c λ^p from the probe, to guess where mode N lies.
-    double p = 1.0 / 3.0;
-    const Eigen::Index half = k / 2;
-    // (Rigid-body modes, λ ≈ 0, say nothing about the growth: the fit needs two elastic ones.)
-    if (half >= 1 && probe.lambda[half - 1] > 1e-6 * probe.lambda[k - 1] &&
-        probe.lambda[k - 1] > 1.01 * probe.lambda[half - 1])
-      p = std::clamp(std::log(double(k) / double(half)) / std::log(probe.lambda[k - 1] / probe.lambda[half - 1]),
-                     0.15, 1.0);
-    const double ref = std::max({tau, probe.lambda[got - 1], zero});
-    double hi = ref * std::pow(1.1 * double(N) / double(std::max<long long>(count_tau, 1)), 1.0 / p);
-    long long count_hi = sturm(hi);
-    double under = tau;
-    for (int grow = 0; count_hi < N; ++grow) {
-      if (grow > 60) throw std::runtime_error("eigensolver: cannot bracket the requested modes");
       under = hi;
-      hi *= std::pow(1.5, 1.0 / p);
-      count_hi = sturm(hi);
-    }
-    // Too generous a bound wastes Lanczos work: tighten it a little by bisection in λ^p.
-    for (int step = 0; step < 4 && count_hi > N + N / 4 + 4; ++step) {
-      const double mid = std::pow(0.5 * (std::pow(under, p) + std::pow(hi, p)), 1.0 / p);
-      const long long c = sturm(mid);
-      if (c >= N) {
-        hi = mid;
-        count_hi = c;
-      } else {
-        under = mid;
+      for (int step = 0; at_hi.below < N; ++step) {
+        if (step > 60) throw std::runtime_error("eigensolver: cannot bracket the requested modes");
+        std::vector<double> xs;
+        for (int k = 1; k <= points; ++k) xs.push_back(under * std::pow(4.0, k));
+        const std::vector<SturmCount> c = counts_at(xs);
+        for (const SturmCount& ck : c) {
+          if (ck.below >= N) {
+            hi = ck.sigma_used;
+            at_hi = ck;
+            break;
+          }
+          under = ck.sigma_used;
+        }
       }
     }
-    const std::vector<Window> above = plan(tau, count_tau, hi, count_hi);
-    windows.insert(windows.end(), above.begin(), above.end());
-    spdlog::debug("eigensolver: {} modes bracketed by {} below {:.6g} Hz, {} windows ({:.3f} s since the probe)", N,
-                  count_hi, std::sqrt(std::max(hi, 0.0)) / (2 * M_PI), windows.size(), seconds_since(t_probe));
+    // Tighten: every eigenvalue below the bound beyond N + N/4 + 4 is Lanczos work for nothing.
+    // Points equally spaced in log λ between the two, `points` per round.
+    constexpr double kGap = 1e-3;  // relative, in λ: no eigenvalue this close above the bound
+    for (int round = 0; round < 16 && std::isfinite(under) && under > 0 && hi > (1 + kGap) * under &&
+                        at_hi.below > N + N / 4 + 4;
+         ++round) {
+      std::vector<double> xs;
+      for (int k = 1; k <= points; ++k)
+        xs.push_back(under * std::pow(hi / under, double(k) / double(points + 1)));
+      const std::vector<SturmCount> c = counts_at(xs);
+      for (const SturmCount& ck : c) {
+        if (ck.below >= N) {
+          hi = ck.sigma_used;
+          at_hi = ck;
+          break;
+        }
+        under = std::max(under, ck.sigma_used);
+      }
+    }
+    // The bound in a gap: a cluster just above it would attract every Lanczos run of the window
+    // below it and never be locked there (measured: tightened onto the top of the 180-span
+    // viaduct's cluster, the bound left one of its eigenvalues 1e-7 above, and the window's
+    // block runs found nothing more). Moved up past any eigenvalue within kGap.
+    for (int step = 0; step < 32; ++step) {
+      const SturmCount above = counts_at({hi * (1 + kGap)})[0];
+      if (above.below == at_hi.below) break;
+      hi = above.sigma_used;
+      at_hi = above;
+    }
+    const std::vector<Window> windows = plan(-inf, 0, hi, at_hi.below);
+    spdlog::debug("eigensolver: {} lowest modes bracketed by {} below {:.6g} Hz, {} windows ({:.3f} s)", N,
+                  at_hi.below, std::sqrt(std::max(hi, 0.0)) / (2 * M_PI), windows.size(), seconds_since(t0));
     run_windows(windows);
     result.sturm_lower = -inf;
     result.sturm_upper = hi;
-    result.sturm_window_count = count_hi;
+    result.sturm_window_count = at_hi.below;
   }
 
   // The N nearest a shift: one window, proved by the counts at σ ± r.
@@ -444,7 +422,7 @@ EigenResult solve_eigenproblem(const SpMat& K, const SpMat& M, const EigenOption
       if (options.shift_hz)
         solver.nearest(*options.num_modes, default_sigma);
       else
-        solver.lowest(*options.num_modes, default_sigma);
+        solver.lowest(*options.num_modes);
       modes = gather(solver.parts, *options.num_modes, by_lambda);
     } else {
       solver.all_below(lf, result.sturm_count);
@@ -454,7 +432,7 @@ EigenResult solve_eigenproblem(const SpMat& K, const SpMat& M, const EigenOption
     solver.nearest(*options.num_modes, default_sigma);
     modes = gather(solver.parts, *options.num_modes, [&](double l) { return std::abs(l - default_sigma); });
   } else {
-    solver.lowest(*options.num_modes, default_sigma);
+    solver.lowest(*options.num_modes);
     modes = gather(solver.parts, *options.num_modes, by_lambda);
   }
   solver.parts.clear();

@@ -50,6 +50,23 @@ Eigen::MatrixXd blocked_product(const Eigen::MatrixXd& A, const Eigen::MatrixXd&
   return out;
 }
 
+// A ← A Q for a square Q, in place by fixed blocks of 512 rows (one 512 x m scratch per
+// worker, no second n x m matrix; the blocks do not depend on the threads, so neither do the
+// bits).
+void multiply_rows_in_place(Eigen::MatrixXd& A, const Eigen::MatrixXd& Q, int threads) {
+  constexpr Eigen::Index rows = 512;
+  const Eigen::Index n = A.rows();
+  const auto blocks = static_cast<std::size_t>((n + rows - 1) / rows);
+  std::vector<Eigen::MatrixXd> scratch(parallel_workers(blocks, threads));
+  parallel_for(blocks, threads, [&](std::size_t b, std::size_t worker) {
+    const Eigen::Index r0 = static_cast<Eigen::Index>(b) * rows, r = std::min(rows, n - r0);
+    Eigen::MatrixXd& t = scratch[worker];
+    t.resize(r, Q.cols());
+    t.noalias() = A.middleRows(r0, r) * Q;
+    A.middleRows(r0, r) = t;
+  });
+}
+
 }  // namespace
 
 FinalCheck finalize_modes(const ShiftedPencil& pencil, Eigenpairs& modes, int threads) {
@@ -88,6 +105,15 @@ FinalCheck finalize_modes(const ShiftedPencil& pencil, Eigenpairs& modes, int th
     modes.phi = blocked_product(modes.phi, rr.eigenvectors(), threads);
     G = blocked_quadratic(M, modes.phi, threads);
     check.rayleigh_ritz = true;
+  } else if (off > 5e-11) {
+    // Pairs of neighbouring windows converged to the Lanczos tolerance overlap by about
+    // residual / gap, which can exceed the 1e-10 the basis promises. One step of symmetric
+    // (Löwdin) orthogonalisation, Φ (I - (G - I) / 2), leaves them off by O(off²); it mixes
+    // only vectors that overlap, i.e. nearly equal eigenvalues, so residuals stay as they were.
+    const Eigen::MatrixXd E = 0.5 * (G + G.transpose()) - Eigen::MatrixXd::Identity(m, m);
+    const Eigen::MatrixXd S = Eigen::MatrixXd::Identity(m, m) - 0.5 * E;
+    multiply_rows_in_place(modes.phi, S, threads);
+    G = blocked_quadratic(M, modes.phi, threads);
   }
   // Mass normalisation: φᵀMφ = 1 exactly up to rounding (Eq. of the modal mass = 1).
   Eigen::VectorXd scale(m);

@@ -195,7 +195,14 @@ WindowResult solve_window(const ShiftedPencil& pencil, const Window& window, dou
           bool nudged = false;
           const double lo = finite_lo(half);
           const auto f = regular_factor(pencil, 0.5 * (lo + half.hi), half.hi - lo, nudged);
-          block_run(*f, half.lo, half.hi, missing, 2 + static_cast<int>(next.size()) + 16 * round);
+          // At this shift while runs make progress, as at the window's own (a cluster of 100+
+          // takes one run per block of them); bisected further only once one finds nothing.
+          long long still = missing;
+          for (int attempt = 0; still > 0 && attempt < max_attempts; ++attempt) {
+            const int salt = 2 + static_cast<int>(next.size()) + 16 * round + 256 * attempt;
+            if (block_run(*f, half.lo, half.hi, still, salt) == 0) break;
+            still = (half.count_hi - half.count_lo) - found.count_in(half.lo, half.hi);
+          }
           if ((half.count_hi - half.count_lo) > found.count_in(half.lo, half.hi)) next.push_back(half);
         }
       }
