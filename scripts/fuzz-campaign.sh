@@ -9,6 +9,10 @@
 #   scripts/fuzz-campaign.sh [BUILD_DIR] [RUNS] [SECONDS] [JOBS] [TARGET...]
 #   scripts/fuzz-campaign.sh build/ci-asan 1000000 0 2            # all targets to 10^6
 #   scripts/fuzz-campaign.sh build/ci-asan 1000000 1800 1 pipeline # one target, at most 30 min
+# FUZZ_TIMEOUT (seconds, default 10) is libFuzzer's per-input limit. It counts wall time, so a
+# campaign run at nice 19 beside other work needs more (60): a large *NSET GENERATE takes 2.3 s
+# under ASan and was reported as a 14 s "timeout" while two benchmarks held both cores.
+# ASAN_OPTIONS=...:malloc_context_size=4:quarantine_size_mb=32 made fuzz_pipeline 3x faster.
 set -euo pipefail
 build=${1:-build/ci-asan} runs=${2:-1000000} seconds=${3:-0} jobs=${4:-2}
 shift $(($# < 4 ? $# : 4))
@@ -30,7 +34,7 @@ one() {
   start=$(date +%s.%N)
   ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:symbolize=1} \
   UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1} \
-    "$exe" "${limit[@]}" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=2048 -max_len=65536 \
+    "$exe" "${limit[@]}" -timeout="${FUZZ_TIMEOUT:-10}" -rss_limit_mb=2048 -malloc_limit_mb=2048 -max_len=65536 \
     -print_final_stats=1 -artifact_prefix="$dir/fuzz_$t-" "$corpus" >"$log" 2>&1 || rc=$?
   local elapsed execs cov
   elapsed=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN {printf "%.0f", b - a}')
@@ -44,5 +48,5 @@ one() {
   fi
 }
 export -f one
-export dir runs seconds
+export dir runs seconds FUZZ_TIMEOUT
 printf '%s\n' "${targets[@]}" | xargs -P "$jobs" -I{} bash -c 'one "$@"' _ {}

@@ -39,7 +39,10 @@ Eigenpairs block_lanczos(const ShiftedPencil& pencil, const ShiftedFactor& facto
   const Index cap = m_max + b;
   Eigen::Map<MatrixXd> V(workspace.reserve(static_cast<std::size_t>(n) * static_cast<std::size_t>(cap)), n, cap);
   MatrixXd T = MatrixXd::Zero(cap, cap);  // Vᵀ M C V, block tridiagonal up to rounding
-  MatrixXd W(n, b), MW(n, b), MQ(n, b), H, H2, Bmat(b, b);
+  // Two n x b work blocks: the solve runs in place (M V_j into W, then W = C W), and the start
+  // block is drawn straight into W. (Until 2026-12-25 MQ, the deflation's M X and the start's
+  // R and M R were four more: 96 MB at 166,000 DOF and b = 18.)
+  MatrixXd W(n, b), MW(n, b), H, H2, Bmat(b, b);
   VectorXd w(n), mw(n), h, h2, ref(b);
   std::mt19937_64 rng(settings.seed);
   std::uniform_real_distribution<double> uniform(-0.5, 0.5);
@@ -124,14 +127,13 @@ Eigenpairs block_lanczos(const ShiftedPencil& pencil, const ShiftedFactor& facto
 
   // Start block: random vectors through C, M-orthonormal.
   {
-    MatrixXd R(n, b);
     for (Index c = 0; c < b; ++c)
-      for (Index i = 0; i < n; ++i) R(i, c) = uniform(rng);
-    MatrixXd MR(n, b);
-    M_times(R, MR);
-    factor.solve_block(MR.data(), n, W.data(), n, static_cast<int>(b));
+      for (Index i = 0; i < n; ++i) W(i, c) = uniform(rng);
+    M_times(W, MW);
+    factor.solve_block(MW.data(), n, W.data(), n, static_cast<int>(b));
     out.operator_applications += b;
     deflate(W);
+    MX.resize(0, 0);  // the block's deflation scratch; later deflations are of single vectors
     ref.setConstant(1.0);
     M_times(W, MW);
     for (Index c = 0; c < b; ++c) ref[c] = std::sqrt(std::max(W.col(c).dot(MW.col(c)), 0.0));
@@ -142,8 +144,8 @@ Eigenpairs block_lanczos(const ShiftedPencil& pencil, const ShiftedFactor& facto
   std::vector<Index> keep;
   Index k = b;  // basis columns; the current block is V[:, k-b:k]
   for (;;) {
-    pencil.M_times(V.col(k - b).data(), n, MQ.data(), n, static_cast<int>(b), scratch);
-    factor.solve_block(MQ.data(), n, W.data(), n, static_cast<int>(b));
+    pencil.M_times(V.col(k - b).data(), n, W.data(), n, static_cast<int>(b), scratch);
+    factor.solve_block(W.data(), n, W.data(), n, static_cast<int>(b));  // in place
     out.operator_applications += b;
     M_times(W, MW);
     for (Index c = 0; c < b; ++c) ref[c] = std::sqrt(std::max(W.col(c).dot(MW.col(c)), 0.0));
@@ -200,6 +202,8 @@ Eigenpairs block_lanczos(const ShiftedPencil& pencil, const ShiftedFactor& facto
     S.col(c) = rr.eigenvectors().col(keep[static_cast<std::size_t>(c)]);
     out.lambda[c] = factor.sigma() + 1.0 / rr.eigenvalues()[keep[static_cast<std::size_t>(c)]];
   }
+  W.resize(0, 0);  // the run's output and its checks come next: not beside the work blocks
+  MW.resize(0, 0);
   out.phi.resize(n, m);
   advise_huge_pages(out.phi);
   out.phi.noalias() = V.leftCols(k) * S;
