@@ -272,8 +272,13 @@ struct Solver {
       }
     } else {
       under = hi;
+      long long below_under = at_hi.below;
       for (int step = 0; at_hi.below < N; ++step) {
-        if (step > 60) throw std::runtime_error("eigensolver: cannot bracket the requested modes");
+        if (step > 60)  // σ has grown by 4^180: the count no longer grows, every finite eigenvalue is below
+          throw std::runtime_error(fmt::format(
+              "eigensolver: {} modes asked for, but the model has only {} finite eigenvalues (its other free "
+              "DOFs carry no mass, e.g. massless rotations): at most {} modes",
+              N, below_under, below_under));
         std::vector<double> xs;
         for (int k = 1; k <= points; ++k) xs.push_back(under * std::pow(4.0, k));
         const std::vector<SturmCount> c = counts_at(xs);
@@ -284,6 +289,7 @@ struct Solver {
             break;
           }
           under = ck.sigma_used;
+          below_under = ck.below;
         }
       }
     }

@@ -119,6 +119,28 @@ BOOST_AUTO_TEST_CASE(cantilever_all_rotations_massless) {
   check_both("cantilever, all rotations massless, 15 below fmax", K, Ml, f, 15);
 }
 
+BOOST_AUTO_TEST_CASE(more_modes_than_finite_eigenvalues_are_refused_with_the_count) {
+  // Massless rotations leave fewer finite eigenvalues than free DOFs: asking for all of them
+  // works, one more is refused with the number there is (it said "cannot bracket the requested
+  // modes" before).
+  const BeamProps p;
+  SpMat K, M;
+  euler_beam_3d(30, p, K, M, true, false);
+  const SpMat Ml = lumped_mass(M, p, 30, false);
+  const auto finite = static_cast<long long>(condensed_eigenvalues(K, Ml).size());
+  BOOST_TEST_MESSAGE(K.rows() << " free DOFs, " << finite << " finite eigenvalues");
+  BOOST_TEST_REQUIRE(finite < K.rows() - 1);
+  EigenOptions o;
+  o.num_modes = finite;
+  BOOST_TEST(solve_eigenproblem(K, Ml, o).omega2.size() == finite);
+  o.num_modes = finite + 1;
+  const std::string expected = "only " + std::to_string(finite) + " finite eigenvalues";
+  BOOST_CHECK_EXCEPTION(solve_eigenproblem(K, Ml, o), std::runtime_error, [&](const std::runtime_error& e) {
+    BOOST_TEST_MESSAGE("refused: " << e.what());
+    return std::string(e.what()).find(expected) != std::string::npos;
+  });
+}
+
 BOOST_AUTO_TEST_CASE(massless_free_torsion_is_refused_by_name) {
   // euler_beam_3d(..., rotary_mass = false) gives the torsional DOFs no mass at all: on a
   // free-free beam the uniform twist has K z = 0 and M z = 0, so K − σM is singular for every σ
