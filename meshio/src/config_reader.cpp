@@ -154,23 +154,27 @@ std::optional<double> ConfigReader::optional_number(const std::string& key, Rang
   return to_number(key, *n, r);
 }
 
-long long ConfigReader::integer(const std::string& key, Range r) {
-  const auto n = get(key, true);
-  if (!n) return 0;
-  const auto v = to_number(key, *n, r);
-  if (!v) return 0;
+std::optional<long long> ConfigReader::to_whole(const std::string& key, const YAML::Node& n, Range r) {
+  const auto v = to_number(key, n, r);
+  if (!v) return std::nullopt;
   if (std::floor(*v) != *v) {
     error(key, fmt::format("expected a whole number, got {}", *v));
-    return 0;
+    return std::nullopt;
   }
   // Beyond 2^53 a double no longer holds every whole number, and past 2^63 the conversion
   // to long long is undefined (it wrapped around).
   if (std::fabs(*v) > limits::max_whole_number) {
-    error(key, fmt::format("whole number {} is beyond ±2^53 = ±{:.0f}", limits::quote(n->Scalar()),
+    error(key, fmt::format("whole number {} is beyond ±2^53 = ±{:.0f}", limits::quote(n.Scalar()),
                            limits::max_whole_number));
-    return 0;
+    return std::nullopt;
   }
   return static_cast<long long>(*v);
+}
+
+long long ConfigReader::integer(const std::string& key, Range r) {
+  const auto n = get(key, true);
+  if (!n) return 0;
+  return to_whole(key, *n, r).value_or(0);
 }
 
 long long ConfigReader::integer(const std::string& key, long long fallback, Range r) {
@@ -249,6 +253,19 @@ std::vector<double> ConfigReader::numbers(const std::string& key, Range r) {
   for (const auto& item : *n) {
     if (auto v = to_number(key, item, r)) out.push_back(*v);
   }
+  return out;
+}
+
+std::vector<long long> ConfigReader::integers(const std::string& key, Range r) {
+  const auto n = get(key, true);
+  std::vector<long long> out;
+  if (!n) return out;
+  if (!n->IsSequence()) {
+    error(key, "expected a list of whole numbers, e.g. [1, 2, 3]");
+    return out;
+  }
+  for (const auto& item : *n)
+    if (auto v = to_whole(key, item, r)) out.push_back(*v);
   return out;
 }
 

@@ -45,6 +45,27 @@ BOOST_AUTO_TEST_CASE(reports_every_error_with_line_and_column) {
                       "'duration_s'?)") != std::string::npos);
 }
 
+BOOST_AUTO_TEST_CASE(integer_lists_refuse_fractions_and_values_a_double_cannot_hold) {
+  // Found by the fuzz_pipeline campaign (UBSan, tests/data/fuzz/pipeline/buffeting_monitor_node_1e30.yaml):
+  // a monitor node id of 1.06e30 passed the "is it whole" check and its conversion to int64
+  // was undefined. Node id lists (buffeting monitor.nodes, vbi monitor_nodes) now use integers().
+  Diagnostics diag;
+  ConfigReader r(YAML::Load("ok: [1, 10625, -3]\nbad: [1.5, 1.0625e30, 7]\nscalar: 3\n"), "n.yaml", diag);
+  const auto ok = r.integers("ok");
+  BOOST_TEST((ok == std::vector<long long>{1, 10625, -3}));
+  const auto bad = r.integers("bad");
+  BOOST_TEST((bad == std::vector<long long>{7}));
+  BOOST_TEST(r.integers("scalar").empty());
+  r.finish();
+  std::string all;
+  for (const auto& d : diag.all()) all += d.str() + "\n";
+  BOOST_TEST_MESSAGE(all);
+  BOOST_TEST(diag.error_count() == 3u);
+  BOOST_TEST(all.find("'bad': expected a whole number, got 1.5") != std::string::npos);
+  BOOST_TEST(all.find("'bad': whole number 1.0625e30 is beyond ±2^53") != std::string::npos);
+  BOOST_TEST(all.find("'scalar': expected a list of whole numbers") != std::string::npos);
+}
+
 BOOST_AUTO_TEST_CASE(yaml_syntax_error_points_at_the_problem) {
   const std::string path = "/tmp/wvbi_bad_" + std::to_string(::getpid()) + ".yaml";
   {

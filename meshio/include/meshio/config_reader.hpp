@@ -64,6 +64,7 @@ class ConfigReader {
     requires std::is_enum_v<E>
   E choice(const std::string& key, const std::vector<std::pair<std::string, E>>& names, E fallback);
   std::vector<double> numbers(const std::string& key, Range r = {});  // a YAML sequence
+  std::vector<long long> integers(const std::string& key, Range r = {});  // of whole numbers, e.g. node ids
   // A nested mapping; absent -> a reader over an empty mapping (has() false everywhere).
   ConfigReader child(const std::string& key);
 
@@ -75,6 +76,7 @@ class ConfigReader {
  private:
   std::optional<YAML::Node> get(const std::string& key, bool required);
   std::optional<double> to_number(const std::string& key, const YAML::Node& n, Range r);
+  std::optional<long long> to_whole(const std::string& key, const YAML::Node& n, Range r);
 
   YAML::Node node_;
   std::string file_;

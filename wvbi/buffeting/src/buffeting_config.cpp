@@ -50,10 +50,7 @@ BuffetingConfig parse_buffeting_config(const YAML::Node& node, const std::string
         for (const auto& e : s) c.monitor_sets.push_back(e.as<std::string>());
     }
     if (m.has("nodes"))
-      for (double x : m.numbers("nodes")) {
-        if (x != std::floor(x)) m.error("nodes", fmt::format("node id {} is not an integer", x));
-        c.monitor_nodes.push_back(static_cast<std::int64_t>(x));
-      }
+      for (long long id : m.integers("nodes")) c.monitor_nodes.push_back(id);
     m.finish();
   }
   c.envelope_set = r.string("envelope_set", c.deck_set);

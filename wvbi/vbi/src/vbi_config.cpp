@@ -95,10 +95,7 @@ VbiConfig parse_vbi_config(const YAML::Node& node, const std::string& file, cons
       }
   }
   if (r.has("monitor_nodes"))
-    for (double x : r.numbers("monitor_nodes")) {
-      if (x != std::floor(x)) r.error("monitor_nodes", fmt::format("node id {} is not an integer", x));
-      c.monitor_nodes.push_back(static_cast<std::int64_t>(x));
-    }
+    for (long long id : r.integers("monitor_nodes")) c.monitor_nodes.push_back(id);
   r.finish();
   return c;
 }
