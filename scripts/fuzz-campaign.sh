@@ -13,6 +13,8 @@
 # campaign run at nice 19 beside other work needs more (60): a large *NSET GENERATE takes 2.3 s
 # under ASan and was reported as a 14 s "timeout" while two benchmarks held both cores.
 # ASAN_OPTIONS=...:malloc_context_size=4:quarantine_size_mb=32 made fuzz_pipeline 3x faster.
+# FUZZ_FLAGS adds libFuzzer flags, e.g. -fork=2: one campaign in two worker processes, RUNS
+# counted over both (libFuzzer's fork mode).
 set -euo pipefail
 build=${1:-build/ci-asan} runs=${2:-1000000} seconds=${3:-0} jobs=${4:-2}
 shift $(($# < 4 ? $# : 4))
@@ -34,11 +36,13 @@ one() {
   start=$(date +%s.%N)
   ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:symbolize=1} \
   UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1} \
-    "$exe" "${limit[@]}" -timeout="${FUZZ_TIMEOUT:-10}" -rss_limit_mb=2048 -malloc_limit_mb=2048 -max_len=65536 \
+    "$exe" "${limit[@]}" ${FUZZ_FLAGS:-} -timeout="${FUZZ_TIMEOUT:-10}" -rss_limit_mb=2048 -malloc_limit_mb=2048 -max_len=65536 \
     -print_final_stats=1 -artifact_prefix="$dir/fuzz_$t-" "$corpus" >"$log" 2>&1 || rc=$?
   local elapsed execs cov
   elapsed=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN {printf "%.0f", b - a}')
   execs=$(awk '/stat::number_of_executed_units/ {print $2}' "$log")
+  # -fork=N (FUZZ_FLAGS) prints no final stats: its last "#N:" progress line has the total.
+  [[ -n $execs ]] || execs=$(grep -aoE '^#[0-9]+:' "$log" | tail -1 | tr -d '#:')
   cov=$(grep -ao 'cov: [0-9]*' "$log" | tail -1 | cut -d' ' -f2)
   echo "fuzz_$t: ${execs:-?} executions in ${elapsed} s, coverage ${cov:-?} edges, corpus $(ls "$corpus" | wc -l) inputs, exit $rc"
   if [[ $rc -ne 0 ]]; then
@@ -48,5 +52,5 @@ one() {
   fi
 }
 export -f one
-export dir runs seconds FUZZ_TIMEOUT
+export dir runs seconds FUZZ_TIMEOUT FUZZ_FLAGS
 printf '%s\n' "${targets[@]}" | xargs -P "$jobs" -I{} bash -c 'one "$@"' _ {}

@@ -270,9 +270,23 @@ struct Solver {
           break;
         }
       }
-    } else {
+    }
+    // Counts ascending points: the first with at least N below becomes the bound, the ones
+    // before it raise `under`.
+    long long below_under = at_hi.below;
+    const auto climb = [&](const std::vector<double>& xs) {
+      for (const SturmCount& ck : counts_at(xs)) {
+        if (ck.below >= N) {
+          hi = ck.sigma_used;
+          at_hi = ck;
+          return;
+        }
+        under = std::max(under, ck.sigma_used);
+        below_under = ck.below;
+      }
+    };
+    if (at_hi.below < N) {
       under = hi;
-      long long below_under = at_hi.below;
       for (int step = 0; at_hi.below < N; ++step) {
         if (step > 60)  // σ has grown by 4^180: the count no longer grows, every finite eigenvalue is below
           throw std::runtime_error(fmt::format(
@@ -281,16 +295,7 @@ struct Solver {
               N, below_under, below_under));
         std::vector<double> xs;
         for (int k = 1; k <= points; ++k) xs.push_back(under * std::pow(4.0, k));
-        const std::vector<SturmCount> c = counts_at(xs);
-        for (const SturmCount& ck : c) {
-          if (ck.below >= N) {
-            hi = ck.sigma_used;
-            at_hi = ck;
-            break;
-          }
-          under = ck.sigma_used;
-          below_under = ck.below;
-        }
+        climb(xs);
       }
     }
     // Tighten: every eigenvalue below the bound beyond N + N/4 + 4 is Lanczos work for nothing.
@@ -302,15 +307,7 @@ struct Solver {
       std::vector<double> xs;
       for (int k = 1; k <= points; ++k)
         xs.push_back(under * std::pow(hi / under, double(k) / double(points + 1)));
-      const std::vector<SturmCount> c = counts_at(xs);
-      for (const SturmCount& ck : c) {
-        if (ck.below >= N) {
-          hi = ck.sigma_used;
-          at_hi = ck;
-          break;
-        }
-        under = std::max(under, ck.sigma_used);
-      }
+      climb(xs);
     }
     // The bound in a gap: a cluster just above it would attract every Lanczos run of the window
     // below it and never be locked there (measured: tightened onto the top of the 180-span
