@@ -107,7 +107,7 @@ void Reader::on_instance(const KeywordLine& k) {
     for (const auto& [n, p] : parts) max_id = std::max(max_id, p.max_id);
     instance_stride = 10;
     while (instance_stride <= max_id) {
-      if (instance_stride > std::numeric_limits<std::int64_t>::max() / 20) {  // x 10 leaves no room for 2
+      if (instance_stride > std::numeric_limits<std::int64_t>::max() / 10) {  // x 10 would overflow
         diag.error(k.at(), "part ids up to " + std::to_string(max_id) +
                                " leave no room to number the nodes and elements of instances "
                                "(instance i adds i * 10^k to a part's ids; ids must stay below 9.2e18)");

@@ -39,14 +39,6 @@ struct Solver {
   int modes_per_slice;
   std::vector<Eigenpairs> parts;  // per window, in window order
 
-  long long sturm(double sigma) {
-    const auto t0 = Clock::now();
-    const SturmCount c = sturm_count(pencil, sigma);
-    if (c.nudged) ++result.near_singular_shifts;
-    result.timings.sturm_s += seconds_since(t0);
-    return c.below;
-  }
-
   // Sturm counts at several points, in parallel, each with the σ it was taken at.
   std::vector<SturmCount> counts_at(const std::vector<double>& sigmas) {
     const auto t0 = Clock::now();
@@ -59,18 +51,12 @@ struct Solver {
     return counts;
   }
 
-  // Sturm counts at several points, in parallel.
+  long long sturm(double sigma) { return counts_at({sigma})[0].below; }
+
+  // The counts below several points, in parallel.
   std::vector<long long> sturm_many(const std::vector<double>& sigmas) {
-    const auto t0 = Clock::now();
-    std::vector<SturmCount> counts(sigmas.size());
-    parallel_for(sigmas.size(), options.threads,
-                 [&](std::size_t i) { counts[i] = sturm_count(pencil, sigmas[i]); });
-    result.timings.sturm_s += seconds_since(t0);
     std::vector<long long> below;
-    for (const auto& c : counts) {
-      below.push_back(c.below);
-      if (c.nudged) ++result.near_singular_shifts;
-    }
+    for (const auto& c : counts_at(sigmas)) below.push_back(c.below);
     return below;
   }
 

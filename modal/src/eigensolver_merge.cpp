@@ -38,18 +38,6 @@ Eigen::MatrixXd blocked_quadratic(const SpMat& A, const Eigen::MatrixXd& phi, in
   return sum;
 }
 
-Eigen::MatrixXd blocked_product(const Eigen::MatrixXd& A, const Eigen::MatrixXd& Q, int threads) {
-  constexpr Eigen::Index blocks = 8;
-  const Eigen::Index n = A.rows();
-  Eigen::MatrixXd out(n, Q.cols());
-  parallel_for(blocks, threads, [&](std::size_t b) {
-    const Eigen::Index r0 = n * static_cast<Eigen::Index>(b) / blocks;
-    const Eigen::Index r1 = n * static_cast<Eigen::Index>(b + 1) / blocks;
-    out.middleRows(r0, r1 - r0).noalias() = A.middleRows(r0, r1 - r0) * Q;
-  });
-  return out;
-}
-
 // A ← A Q for a square Q, in place by fixed blocks of 512 rows (one 512 x m scratch per
 // worker, no second n x m matrix; the blocks do not depend on the threads, so neither do the
 // bits).
@@ -90,8 +78,8 @@ FinalCheck finalize_modes(const ShiftedPencil& pencil, Eigenpairs& modes, int th
   }
   const SpMat& K = pencil.K();
   const SpMat& M = pencil.M();
-  // Peak memory: Φ plus one n x m block at most (the new Φ of a Rayleigh–Ritz), M Φ and K Φ
-  // only by row blocks and then column by column.
+  // Peak memory: Φ plus 512 x m rows of scratch per worker (a Rayleigh–Ritz or Löwdin step
+  // rotates Φ in place), M Φ and K Φ only by row blocks and then column by column.
   Eigen::MatrixXd G = blocked_quadratic(M, modes.phi, threads);
   const double off = (G - Eigen::MatrixXd::Identity(m, m)).cwiseAbs().maxCoeff();
   if (off > 1e-8) {
@@ -102,7 +90,7 @@ FinalCheck finalize_modes(const ShiftedPencil& pencil, Eigenpairs& modes, int th
     G = 0.5 * (G + G.transpose()).eval();
     Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> rr(Kr, G);
     modes.lambda = rr.eigenvalues();
-    modes.phi = blocked_product(modes.phi, rr.eigenvectors(), threads);
+    multiply_rows_in_place(modes.phi, rr.eigenvectors(), threads);
     G = blocked_quadratic(M, modes.phi, threads);
     check.rayleigh_ritz = true;
   } else if (off > 5e-11) {

@@ -167,8 +167,16 @@ WindowResult solve_window(const ShiftedPencil& pencil, const Window& window, dou
   // followed, with new random starts: on the decks of the family they never found anything and
   // were up to 48 ms of a 16k deck's solve, the thread's tail).
   const long long max_attempts = 3 + window.expected / 2;
-  for (int attempt = 0; attempt < max_attempts && found.count() < window.expected; ++attempt)
-    if (block_run(*factor, window.lo, window.hi, window.expected - found.count(), attempt) == 0) break;
+  // Block runs at one shift while something is missing in [lo, hi) and each finds something;
+  // run `attempt` gets the seed salt salt0 + stride * attempt.
+  const auto runs_while_progress = [&](const ShiftedFactor& f, double lo, double hi, const auto& missing,
+                                       int salt0, int stride) {
+    for (int attempt = 0; attempt < max_attempts; ++attempt) {
+      const long long m = missing();
+      if (m <= 0 || block_run(f, lo, hi, m, salt0 + stride * attempt) == 0) break;
+    }
+  };
+  runs_while_progress(*factor, window.lo, window.hi, [&] { return window.expected - found.count(); }, 0, 1);
   factor.reset();
   if (found.count() < window.expected) {
     // New shifts: bisect the window by Sturm counts down to the sub-windows that still miss
@@ -197,12 +205,10 @@ WindowResult solve_window(const ShiftedPencil& pencil, const Window& window, dou
           const auto f = regular_factor(pencil, 0.5 * (lo + half.hi), half.hi - lo, nudged);
           // At this shift while runs make progress, as at the window's own (a cluster of 100+
           // takes one run per block of them); bisected further only once one finds nothing.
-          long long still = missing;
-          for (int attempt = 0; still > 0 && attempt < max_attempts; ++attempt) {
-            const int salt = 2 + static_cast<int>(next.size()) + 16 * round + 256 * attempt;
-            if (block_run(*f, half.lo, half.hi, still, salt) == 0) break;
-            still = (half.count_hi - half.count_lo) - found.count_in(half.lo, half.hi);
-          }
+          runs_while_progress(
+              *f, half.lo, half.hi,
+              [&] { return (half.count_hi - half.count_lo) - found.count_in(half.lo, half.hi); },
+              2 + static_cast<int>(next.size()) + 16 * round, 256);
           if ((half.count_hi - half.count_lo) > found.count_in(half.lo, half.hi)) next.push_back(half);
         }
       }
