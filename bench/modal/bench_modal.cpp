@@ -86,6 +86,10 @@ std::vector<Member> family(const std::string& which, bool smoke) {
       {"reference deck chained 10x", {"--chain", "10"}, "165k", 3.0, 600},
       {"180 identical spans", {"--viaduct", "180"}, "165k", 3.0, 600},
       {"180 random spans (seed 7)", {"--viaduct", "180", "--random-spans", "7"}, "165k", 3.0, 600},
+      {"90 spans, twin viaducts", {"--viaduct", "90", "--copies", "2"}, "165k", 3.0, 600},
+      {"180 spans, massless rotations", {"--viaduct", "180", "--massless-rotations"}, "165k", 3.0, 600},
+      {"180 spans, free-free", {"--viaduct", "180", "--free-free"}, "165k", 3.0, 600},
+      {"250 identical 50-m spans", {"--viaduct", "250", "--span-m", "50"}, "165k", 3.0, 600},
   };
   if (smoke) {
     // Coarse decks, fewer spans and modes: the same code paths in seconds.

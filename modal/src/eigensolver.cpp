@@ -14,10 +14,11 @@
 #include <numeric>
 #include <stdexcept>
 
-#include "meshio/huge_pages.hpp"
-#include "meshio/parallel.hpp"
+#include "eigensolver_cluster.hpp"
 #include "eigensolver_spectra.hpp"
 #include "eigensolver_window.hpp"
+#include "meshio/huge_pages.hpp"
+#include "meshio/parallel.hpp"
 #include "sturm.hpp"
 
 namespace wvbi::modal {
@@ -64,7 +65,8 @@ struct Solver {
   // an eigenvalue it might sit on as a window's would be.
   std::unique_ptr<ShiftedFactor> shift_factor(double sigma) {
     bool nudged = false;
-    auto factor = regular_factor(pencil, sigma, std::max(std::abs(sigma), 1e-10 * pencil.diagonal_scale()), nudged);
+    auto factor = regular_factor(
+        pencil, sigma, std::max(std::abs(sigma), 1e-10 * pencil.diagonal_scale()), nudged);
     if (nudged) ++result.near_singular_shifts;
     return factor;
   }
@@ -82,8 +84,10 @@ struct Solver {
     t0 = Clock::now();
     Eigenpairs run;
     // A longer run if the spectrum there is too dense for the default subspace.
-    // (Within the memory bound: what converged is enough, the Sturm counts and windows do the rest.)
-    const Eigen::Index cap = std::min<Eigen::Index>(basis_cap(pencil.size(), 1) - 1, pencil.size() - 1);  // V: steps + 1
+    // (Within the memory bound: what converged is enough, the Sturm counts and windows do the
+    // rest.)
+    const Eigen::Index cap =
+        std::min<Eigen::Index>(basis_cap(pencil.size(), 1) - 1, pencil.size() - 1);  // V: steps + 1
     for (Eigen::Index steps = 2 * s.nev + 12;; steps *= 2) {
       s.max_steps = static_cast<int>(std::min<Eigen::Index>(steps, cap));
       run = lanczos_nearest(pencil, *factor, s, Eigen::MatrixXd(pencil.size(), 0), workspace);
@@ -103,34 +107,57 @@ struct Solver {
   }
 
   // Solves the windows in parallel; per-window results merged in window order.
-  void run_windows(const std::vector<Window>& windows) {
+  void run_windows(std::vector<Window> windows) {
     std::vector<WindowResult> out(windows.size());
-    const Eigen::Index cap = basis_cap(pencil.size(), std::min<int>(options.threads, static_cast<int>(windows.size())));
+    const Eigen::Index cap =
+        basis_cap(pencil.size(), std::min<int>(options.threads, static_cast<int>(windows.size())));
     std::vector<LanczosWorkspace> workspace(static_cast<std::size_t>(std::max(options.threads, 1)));
-    // Largest windows first (clusters, which go to block runs, cost most), so that no long
-    // window starts last and leaves the other workers idle; results stay in window order and
-    // each window's seed is its index, so nothing depends on the order or the thread count.
-    std::vector<std::size_t> order(windows.size());
-    std::iota(order.begin(), order.end(), std::size_t{0});
-    std::stable_sort(order.begin(), order.end(),
-                     [&](std::size_t a, std::size_t b) { return windows[a].expected > windows[b].expected; });
-    // Each worker takes windows until none is left, then frees its Krylov basis at once: a
-    // cluster solved last by one worker (the 180-span viaduct's, 10 s) does not hold the idle
-    // workers' bases too (100 MB each at 166,000 DOF).
+    // Two phases: first every window but the tight clusters, then those (more than
+    // kClusterWindow eigenvalues narrow against their gaps, found by plan_cluster's Sturm
+    // bisection), whose subspace iteration runs its products on all the threads. Run side by
+    // side (until 2026-12-25), a cluster's whole subspace (238 MB for the 180-span viaduct's
+    // 179 eigenvalues) met the other workers' Krylov bases and run outputs at their peak:
+    // 616-657 MB on decks of 166,000 DOF. A cluster window that is not tight goes to block
+    // Lanczos runs, single-threaded: it stays in the first phase, beside the others.
+    // Within a phase the largest windows go first (so that no long one starts last and leaves
+    // the other workers idle); results stay in window order and each window's seed is its
+    // index, so nothing depends on the order or the thread count.
     const auto t0 = Clock::now();
-    std::atomic<std::size_t> next{0};
-    parallel_for(parallel_workers(windows.size(), options.threads), options.threads, [&](std::size_t w) {
-      try {
-        for (std::size_t k = next++; k < windows.size(); k = next++) {
-          const std::size_t i = order[k];
-          out[i] = solve_window(pencil, windows[i], options.tolerance, 1000003u * (i + 1), cap, workspace[w]);
-        }
-      } catch (...) {
-        next = windows.size();  // the others stop after their current window
-        throw;
-      }
-      workspace[w].release();
+    std::vector<std::size_t> small, clusters;
+    for (std::size_t i = 0; i < windows.size(); ++i)
+      if (windows[i].expected > kClusterWindow) clusters.push_back(i);
+    parallel_for(clusters.size(), options.threads, [&](std::size_t k) {
+      windows[clusters[k]].cluster = plan_cluster(pencil, windows[clusters[k]]);
     });
+    clusters.clear();
+    for (std::size_t i = 0; i < windows.size(); ++i)
+      (windows[i].cluster.tight ? clusters : small).push_back(i);
+    for (std::vector<std::size_t>* phase : {&small, &clusters}) {
+      std::vector<std::size_t>& order = *phase;
+      std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return windows[a].expected > windows[b].expected;
+      });
+      const int workers = static_cast<int>(parallel_workers(order.size(), options.threads));
+      const int inner =
+          std::max(1, options.threads / std::max(workers, 1));  // threads per cluster window
+      // Each worker takes windows until none is left, then frees its Krylov basis at once: a
+      // long window solved last by one worker does not hold the idle workers' bases too
+      // (100 MB each at 166,000 DOF).
+      std::atomic<std::size_t> next{0};
+      parallel_for(static_cast<std::size_t>(workers), options.threads, [&](std::size_t w) {
+        try {
+          for (std::size_t k = next++; k < order.size(); k = next++) {
+            const std::size_t i = order[k];
+            out[i] = solve_window(pencil, windows[i], options.tolerance, 1000003u * (i + 1), cap,
+                                  workspace[w], inner);
+          }
+        } catch (...) {
+          next = order.size();  // the others stop after their current window
+          throw;
+        }
+        workspace[w].release();
+      });
+    }
     const double wall = seconds_since(t0);
     double f = 0, l = 0;
     for (std::size_t i = 0; i < windows.size(); ++i) {
@@ -141,6 +168,8 @@ struct Solver {
       result.block_runs += out[i].block_runs;
       result.max_block_size = std::max(result.max_block_size, out[i].max_block);
       result.new_shifts += out[i].new_shifts;
+      result.cluster_windows += out[i].cluster_solved ? 1 : 0;
+      result.cluster_iterations += out[i].cluster_iterations;
       if (out[i].nudged_sigma) ++result.near_singular_shifts;
     }
     // Windows overlap in time: split the wall time in the ratio of the summed CPU times.
@@ -188,7 +217,8 @@ struct Solver {
       fresh.clear();
       for (std::size_t k = 0; k + 1 < bounds.size(); ++k)
         if (counts[k + 1] - counts[k] > modes_per_slice &&
-            !(std::isfinite(bounds[k]) && bounds[k + 1] - bounds[k] < 1e-7 * std::abs(bounds[k + 1]))) {
+            !(std::isfinite(bounds[k]) &&
+              bounds[k + 1] - bounds[k] < 1e-7 * std::abs(bounds[k + 1]))) {
           const double left = std::isfinite(bounds[k]) ? bounds[k] : base;
           const double b = from_t(0.5 * (to_t(left) + to_t(bounds[k + 1])));
           if (b > zero_level) fresh.push_back(b);
@@ -212,7 +242,7 @@ struct Solver {
     if (count == 0) return;
     std::vector<Window> windows;
     if (options.shift_hz) {
-      windows.push_back(Window{-inf, hi, count, hz_to_lambda(*options.shift_hz)});
+      windows.push_back(Window{-inf, hi, count, hz_to_lambda(*options.shift_hz), {}});
     } else {
       windows = plan(-inf, 0, hi, count);
     }
@@ -232,7 +262,8 @@ struct Solver {
     const auto t0 = Clock::now();
     const double scale = pencil.diagonal_scale();
     const double zero_level = 1e-11 * scale;  // the rigid-body rounding cloud: no bound inside it
-    const int points = 3;  // per round, counted in parallel; fixed, so the bound never depends on the threads
+    const int points =
+        3;  // per round, counted in parallel; fixed, so the bound never depends on the threads
     // The largest point known to have fewer than N below it (-inf: none), and the smallest
     // known to have at least N, with its count (at the Sturm count's own, possibly nudged σ).
     double under = -inf, hi = 1e-8 * scale;
@@ -274,11 +305,13 @@ struct Solver {
     if (at_hi.below < N) {
       under = hi;
       for (int step = 0; at_hi.below < N; ++step) {
-        if (step > 60)  // σ has grown by 4^180: the count no longer grows, every finite eigenvalue is below
-          throw std::runtime_error(fmt::format(
-              "eigensolver: {} modes asked for, but the model has only {} finite eigenvalues (its other free "
-              "DOFs carry no mass, e.g. massless rotations): at most {} modes",
-              N, below_under, below_under));
+        if (step > 60)  // σ has grown by 4^180: the count no longer grows, every finite eigenvalue
+                        // is below
+          throw std::runtime_error(
+              fmt::format("eigensolver: {} modes asked for, but the model has only {} finite "
+                          "eigenvalues (its other free "
+                          "DOFs carry no mass, e.g. massless rotations): at most {} modes",
+                          N, below_under, below_under));
         std::vector<double> xs;
         for (int k = 1; k <= points; ++k) xs.push_back(under * std::pow(4.0, k));
         climb(xs);
@@ -287,8 +320,8 @@ struct Solver {
     // Tighten: every eigenvalue below the bound beyond N + N/4 + 4 is Lanczos work for nothing.
     // Points equally spaced in log λ between the two, `points` per round.
     constexpr double kGap = 1e-3;  // relative, in λ: no eigenvalue this close above the bound
-    for (int round = 0; round < 16 && std::isfinite(under) && under > 0 && hi > (1 + kGap) * under &&
-                        at_hi.below > N + N / 4 + 4;
+    for (int round = 0; round < 16 && std::isfinite(under) && under > 0 &&
+                        hi > (1 + kGap) * under && at_hi.below > N + N / 4 + 4;
          ++round) {
       std::vector<double> xs;
       for (int k = 1; k <= points; ++k)
@@ -306,8 +339,9 @@ struct Solver {
       at_hi = above;
     }
     const std::vector<Window> windows = plan(-inf, 0, hi, at_hi.below);
-    spdlog::debug("eigensolver: {} lowest modes bracketed by {} below {:.6g} Hz, {} windows ({:.3f} s)", N,
-                  at_hi.below, std::sqrt(std::max(hi, 0.0)) / (2 * M_PI), windows.size(), seconds_since(t0));
+    spdlog::debug(
+        "eigensolver: {} lowest modes bracketed by {} below {:.6g} Hz, {} windows ({:.3f} s)", N,
+        at_hi.below, std::sqrt(std::max(hi, 0.0)) / (2 * M_PI), windows.size(), seconds_since(t0));
     run_windows(windows);
     result.sturm_lower = -inf;
     result.sturm_upper = hi;
@@ -321,11 +355,13 @@ struct Solver {
       throw std::runtime_error(fmt::format(
           "eigensolver: Lanczos converged only {} eigenpairs near the shift", near.lambda.size()));
     std::vector<double> dist;
-    for (Eigen::Index i = 0; i < near.lambda.size(); ++i) dist.push_back(std::abs(near.lambda[i] - sigma));
+    for (Eigen::Index i = 0; i < near.lambda.size(); ++i)
+      dist.push_back(std::abs(near.lambda[i] - sigma));
     std::sort(dist.begin(), dist.end());
-    const double r = 0.5 * (dist[static_cast<std::size_t>(N - 1)] + dist[static_cast<std::size_t>(N)]);
+    const double r =
+        0.5 * (dist[static_cast<std::size_t>(N - 1)] + dist[static_cast<std::size_t>(N)]);
     const std::vector<long long> c = sturm_many({sigma - r, sigma + r});
-    Window w{sigma - r, sigma + r, c[1] - c[0], sigma};
+    Window w{sigma - r, sigma + r, c[1] - c[0], sigma, {}};
     run_windows({w});
     result.sturm_lower = w.lo;
     result.sturm_upper = w.hi;
@@ -340,12 +376,16 @@ Eigenpairs gather(std::vector<Eigenpairs>& parts, long long keep, Key key) {
   std::vector<std::pair<std::size_t, Eigen::Index>> all;
   for (std::size_t p = 0; p < parts.size(); ++p)
     for (Eigen::Index k = 0; k < parts[p].lambda.size(); ++k) all.emplace_back(p, k);
-  auto lambda = [&](const std::pair<std::size_t, Eigen::Index>& e) { return parts[e.first].lambda[e.second]; };
+  auto lambda = [&](const std::pair<std::size_t, Eigen::Index>& e) {
+    return parts[e.first].lambda[e.second];
+  };
   if (keep >= 0 && static_cast<long long>(all.size()) > keep) {
-    std::stable_sort(all.begin(), all.end(), [&](const auto& a, const auto& b) { return key(lambda(a)) < key(lambda(b)); });
+    std::stable_sort(all.begin(), all.end(),
+                     [&](const auto& a, const auto& b) { return key(lambda(a)) < key(lambda(b)); });
     all.resize(static_cast<std::size_t>(keep));
   }
-  std::stable_sort(all.begin(), all.end(), [&](const auto& a, const auto& b) { return lambda(a) < lambda(b); });
+  std::stable_sort(all.begin(), all.end(),
+                   [&](const auto& a, const auto& b) { return lambda(a) < lambda(b); });
   Eigenpairs out;
   const auto m = static_cast<Eigen::Index>(all.size());
   out.lambda.resize(m);
@@ -368,11 +408,14 @@ Eigenpairs gather(std::vector<Eigenpairs>& parts, long long keep, Key key) {
 
 void validate(const EigenOptions& o, Eigen::Index n) {
   if (!o.fmax_hz && !o.num_modes)
-    throw std::invalid_argument("eigensolver: ask for a number of modes, a maximum frequency, or both");
+    throw std::invalid_argument(
+        "eigensolver: ask for a number of modes, a maximum frequency, or both");
   if (o.fmax_hz && !(*o.fmax_hz > 0 && std::isfinite(*o.fmax_hz)))
-    throw std::invalid_argument(fmt::format("eigensolver: fmax must be a positive frequency, got {}", *o.fmax_hz));
+    throw std::invalid_argument(
+        fmt::format("eigensolver: fmax must be a positive frequency, got {}", *o.fmax_hz));
   if (o.num_modes && *o.num_modes < 1)
-    throw std::invalid_argument(fmt::format("eigensolver: the number of modes must be at least 1, got {}", *o.num_modes));
+    throw std::invalid_argument(
+        fmt::format("eigensolver: the number of modes must be at least 1, got {}", *o.num_modes));
   if (o.num_modes && *o.num_modes >= n)
     throw std::invalid_argument(fmt::format(
         "eigensolver: {} modes asked for, but the model has only {} free DOFs (at most {} modes)",
@@ -388,7 +431,8 @@ void validate(const EigenOptions& o, Eigen::Index n) {
 
 EigenResult solve_eigenproblem(const SpMat& K, const SpMat& M, const EigenOptions& options) {
   validate(options, K.rows());
-  if (options.backend == EigenOptions::Backend::Spectra) return detail::solve_with_spectra(K, M, options);
+  if (options.backend == EigenOptions::Backend::Spectra)
+    return detail::solve_with_spectra(K, M, options);
   EigenResult result;
   auto t0 = Clock::now();
   const ShiftedPencil pencil(K, M);
@@ -398,8 +442,8 @@ EigenResult solve_eigenproblem(const SpMat& K, const SpMat& M, const EigenOption
   const int per_slice = options.modes_per_slice > 0 ? options.modes_per_slice : 8;
   Solver solver{pencil, options, result, per_slice, {}};
   // Just below the rigid-body modes of a free model, well under any elastic mode.
-  const double default_sigma = options.shift_hz ? hz_to_lambda(*options.shift_hz)
-                                                : -1e-10 * pencil.diagonal_scale();
+  const double default_sigma =
+      options.shift_hz ? hz_to_lambda(*options.shift_hz) : -1e-10 * pencil.diagonal_scale();
 
   const auto by_lambda = [](double l) { return l; };
   Eigenpairs modes;
@@ -419,7 +463,8 @@ EigenResult solve_eigenproblem(const SpMat& K, const SpMat& M, const EigenOption
     }
   } else if (options.shift_hz) {
     solver.nearest(*options.num_modes, default_sigma);
-    modes = gather(solver.parts, *options.num_modes, [&](double l) { return std::abs(l - default_sigma); });
+    modes = gather(solver.parts, *options.num_modes,
+                   [&](double l) { return std::abs(l - default_sigma); });
   } else {
     solver.lowest(*options.num_modes);
     modes = gather(solver.parts, *options.num_modes, by_lambda);
@@ -447,21 +492,32 @@ EigenResult solve_eigenproblem(const SpMat& K, const SpMat& M, const EigenOption
           result.found_below_fmax, result.sturm_count));
   }
   if (const auto& ratio = pencil.mean_diagonal_ratio())
-    result.rigid_body_modes = static_cast<int>((result.omega2.array().abs() <= 1e-12 * *ratio).count());
+    result.rigid_body_modes =
+        static_cast<int>((result.omega2.array().abs() <= 1e-12 * *ratio).count());
   const long long negative = (result.omega2.array() < 0).count();
   if (negative > 0)
     result.notes.push_back(fmt::format(
-        "{} mode(s) with ω² < 0 (rigid-body modes within rounding; frequency reported as 0)", negative));
+        "{} mode(s) with ω² < 0 (rigid-body modes within rounding; frequency reported as 0)",
+        negative));
   if (result.block_runs > 0)
     result.notes.push_back(fmt::format(
-        "{} block Lanczos run(s) (block size up to {}) resolved repeated or clustered eigenvalues a "
+        "{} block Lanczos run(s) (block size up to {}) resolved repeated or clustered eigenvalues "
+        "a "
         "single-vector run had left short of the Sturm count{}",
         result.block_runs, result.max_block_size,
-        result.new_shifts > 0 ? fmt::format(", with {} new shift(s) inside those windows", result.new_shifts) : ""));
+        result.new_shifts > 0
+            ? fmt::format(", with {} new shift(s) inside those windows", result.new_shifts)
+            : ""));
+  if (result.cluster_windows > 0)
+    result.notes.push_back(
+        fmt::format("{} window(s) holding a tight cluster were resolved whole by shift-invert "
+                    "subspace iteration "
+                    "({} Rayleigh–Ritz step(s) in all)",
+                    result.cluster_windows, result.cluster_iterations));
   if (result.near_singular_shifts > 0)
-    result.notes.push_back(fmt::format(
-        "{} shift(s) fell within rounding of an eigenvalue and were moved slightly",
-        result.near_singular_shifts));
+    result.notes.push_back(
+        fmt::format("{} shift(s) fell within rounding of an eigenvalue and were moved slightly",
+                    result.near_singular_shifts));
   return result;
 }
 

@@ -376,6 +376,11 @@ void ShiftedFactor::sweep(double* y) const {
 }
 
 void ShiftedFactor::solve_block(const double* X, Eigen::Index ldx, double* Y, Eigen::Index ldy, int cols) const {
+  solve_block(X, ldx, Y, ldy, cols, work_);
+}
+
+void ShiftedFactor::solve_block(const double* X, Eigen::Index ldx, double* Y, Eigen::Index ldy, int cols,
+                                std::vector<double>& work) const {
   if (cols <= 0) return;
   if (inv_d_.empty()) throw std::logic_error("eigensolver: solve with a singular factorisation");
   if (cols == 1) {
@@ -393,8 +398,8 @@ void ShiftedFactor::solve_block(const double* X, Eigen::Index ldx, double* Y, Ei
       if (y != x) std::copy(x, x + n_, y);
       sweep<1>(y);
     } else {
-      work_.resize(static_cast<std::size_t>(n_ * w));
-      double* t = work_.data();
+      work.resize(static_cast<std::size_t>(n_ * w));
+      double* t = work.data();
       for (Eigen::Index k = 0; k < n_; ++k)
         for (int c = 0; c < w; ++c) t[k * w + c] = x[c * ldx + k];
       switch (w) {

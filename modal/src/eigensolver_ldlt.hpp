@@ -115,6 +115,9 @@ class ShiftedFactor {
   // Y = (K − σM)⁻¹ X for the `cols` columns of X (column-major, leading dimension ldx) into Y
   // (leading dimension ldy): one sweep over L for all of them. Not thread-safe for one object.
   void solve_block(const double* X, Eigen::Index ldx, double* Y, Eigen::Index ldy, int cols) const;
+  // The same with the caller's interleaving buffer: threads may share one factor this way.
+  void solve_block(const double* X, Eigen::Index ldx, double* Y, Eigen::Index ldy, int cols,
+                   std::vector<double>& work) const;
 
  private:
   template <int B>

@@ -40,6 +40,21 @@ inline double spring_chain_lambda(int n, double k, double m, int j) {
   return 4.0 * k / m * s * s;
 }
 
+// `copies` identical uncoupled spring chains: every eigenvalue exactly `copies`-fold.
+inline void repeated_chains(int n, int copies, SpMat& K, SpMat& M) {
+  SpMat K1, M1;
+  spring_chain(n, 1e4, 1.0, K1, M1);
+  std::vector<Eigen::Triplet<double>> tk, tm;
+  for (int c = 0; c < copies; ++c) {
+    for (int k = 0; k < K1.outerSize(); ++k)
+      for (SpMat::InnerIterator it(K1, k); it; ++it) tk.emplace_back(c * n + it.row(), c * n + it.col(), it.value());
+    for (int k = 0; k < M1.outerSize(); ++k)
+      for (SpMat::InnerIterator it(M1, k); it; ++it) tm.emplace_back(c * n + it.row(), c * n + it.col(), it.value());
+  }
+  K = from_triplets(n * copies, tk);
+  M = from_triplets(n * copies, tm);
+}
+
 // Random sparse SPD pencil: K = banded SPD with random entries, M = diagonal-dominant SPD.
 inline void random_pencil(int n, unsigned seed, SpMat& K, SpMat& M) {
   std::mt19937 rng(seed);

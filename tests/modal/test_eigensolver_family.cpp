@@ -22,21 +22,6 @@ using namespace eigen_test;
 
 namespace {
 
-// `copies` identical uncoupled spring chains: every eigenvalue exactly `copies`-fold.
-void repeated_chains(int n, int copies, SpMat& K, SpMat& M) {
-  SpMat K1, M1;
-  spring_chain(n, 1e4, 1.0, K1, M1);
-  std::vector<Eigen::Triplet<double>> tk, tm;
-  for (int c = 0; c < copies; ++c) {
-    for (int k = 0; k < K1.outerSize(); ++k)
-      for (SpMat::InnerIterator it(K1, k); it; ++it) tk.emplace_back(c * n + it.row(), c * n + it.col(), it.value());
-    for (int k = 0; k < M1.outerSize(); ++k)
-      for (SpMat::InnerIterator it(M1, k); it; ++it) tm.emplace_back(c * n + it.row(), c * n + it.col(), it.value());
-  }
-  K = from_triplets(n * copies, tk);
-  M = from_triplets(n * copies, tm);
-}
-
 double orthonormality(const EigenResult& r, const SpMat& M) {
   const Eigen::MatrixXd G = r.phi.transpose() * (M * r.phi);
   return (G - Eigen::MatrixXd::Identity(G.rows(), G.cols())).cwiseAbs().maxCoeff();

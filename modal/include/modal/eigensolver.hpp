@@ -78,6 +78,8 @@ struct EigenResult {
   int block_runs = 0;               // block Lanczos runs on windows a single-vector run left short
   int max_block_size = 0;           // the largest block size they used
   int new_shifts = 0;               // sub-windows with their own shift inside such windows
+  int cluster_windows = 0;          // windows of a tight cluster resolved whole by subspace iteration
+  int cluster_iterations = 0;       // their Rayleigh–Ritz steps (also counted when it fell short)
   // Returned modes with |ω²| ≤ 1e-12 · mean(K_ii/M_ii): rigid-body modes or mechanisms (which
   // ones, and where, is modal::diagnose_zero_modes's job: it knows the nodes).
   int rigid_body_modes = 0;
