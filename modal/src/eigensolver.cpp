@@ -203,7 +203,8 @@ struct Solver {
     // The λ^(1/3) guess is only a guess: windows holding much more than the target are halved
     // (new boundaries counted in parallel) for a few rounds, so no Krylov basis grows large.
     // A window narrower than 1e-7 relative is a cluster (or an exact multiple eigenvalue) that
-    // no cut can split: it is left to the block runs of solve_window().
+    // no cut can split: it is left to solve_window() (subspace iteration if it is tight against
+    // its gaps, block Lanczos runs otherwise).
     // (Ten rounds at most: cutting a dense cluster finer puts the shifts of its windows so near
     // it that a block run's Ritz pairs no longer converge there, measured on the 180-span
     // viaduct: 179 eigenvalues within 3e-7 relative.)
