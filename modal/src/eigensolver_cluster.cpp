@@ -175,7 +175,7 @@ double rayleigh_ritz(const ShiftedPencil& pencil, MatrixXd& X, VectorXd& lambda,
 // (Not the Lanczos measure ‖C x − θ x‖_M: next to a cluster C x is computed with an error along
 // the cluster of relative size ε ‖K − σM‖ / |λ − σ|, harmless to the iteration but far above
 // any tolerance.) Returns the number kept; `converged` flags them, `worst` is the largest
-// residual among the columns inside the window.
+// relative residual among the elastic columns inside the window.
 long long check_and_step(const ShiftedPencil& pencil, const ShiftedFactor& factor, MatrixXd& X,
                          const VectorXd& lambda, const Window& window, double tol, bool accept,
                          int threads, Workspace& ws, std::vector<char>& converged, double& worst) {
@@ -183,6 +183,7 @@ long long check_and_step(const ShiftedPencil& pencil, const ShiftedFactor& facto
   converged.assign(static_cast<std::size_t>(e), 0);
   std::vector<double> residual(static_cast<std::size_t>(e), 0.0);
   const double k_scale = pencil.K().diagonal().cwiseAbs().maxCoeff();
+  const double rigid_level = 1e-12 * pencil.mean_diagonal_ratio().value_or(0.0);
   const auto chunks = static_cast<std::size_t>((e + kSolveChunk - 1) / kSolveChunk);
   parallel_for(chunks, threads, [&](std::size_t q, std::size_t worker) {
     const Index c0 = static_cast<Index>(q) * kSolveChunk, w = std::min(kSolveChunk, e - c0);
@@ -193,12 +194,16 @@ long long check_and_step(const ShiftedPencil& pencil, const ShiftedFactor& facto
     factor.solve_block(a.data(), n, b.data(), n, static_cast<int>(w), s.solve);  // b = C x
     for (Index c = 0; c < w; ++c) {
       const double l = lambda[c0 + c];
-      const double norm = std::max(k.col(c).norm() + std::abs(l) * a.col(c).norm(),
-                                   1e-12 * k_scale * X.col(c0 + c).norm());  // rigid-body floor
-      const double res = (k.col(c) - l * a.col(c)).norm() / norm;
+      const double r = (k.col(c) - l * a.col(c)).norm();
       const bool inside = l >= window.lo && l < window.hi;
-      residual[static_cast<std::size_t>(c0 + c)] = inside ? res : 0.0;
-      if (accept && res <= tol && inside)
+      // A rigid-body mode (|λ| ≤ 1e-12 mean(K_ii/M_ii), as EigenResult counts them) has
+      // K x ≈ 0, which no relative test can judge: it passes at ‖K x − λ M x‖ ≤ 1e-11
+      // max K_ii ‖x‖, the bar drop_ghosts sets for the Lanczos runs' rigid-body modes.
+      const bool rigid = std::abs(l) <= rigid_level;
+      const double res = r / (k.col(c).norm() + std::abs(l) * a.col(c).norm());
+      const bool good = rigid ? r <= 1e-11 * k_scale * X.col(c0 + c).norm() : res <= tol;
+      residual[static_cast<std::size_t>(c0 + c)] = inside && !rigid ? res : 0.0;
+      if (accept && good && inside)
         converged[static_cast<std::size_t>(c0 + c)] = 1;
       else
         X.col(c0 + c) = b.col(c) * (l - factor.sigma());

@@ -55,6 +55,12 @@ inline void repeated_chains(int n, int copies, SpMat& K, SpMat& M) {
   M = from_triplets(n * copies, tm);
 }
 
+// max |ΦᵀMΦ − I|: how far the columns of phi are from M-orthonormal.
+inline double m_orthonormality_error(const Eigen::MatrixXd& phi, const SpMat& M) {
+  const Eigen::MatrixXd G = phi.transpose() * (M * phi);
+  return (G - Eigen::MatrixXd::Identity(G.rows(), G.cols())).cwiseAbs().maxCoeff();
+}
+
 // Random sparse SPD pencil: K = banded SPD with random entries, M = diagonal-dominant SPD.
 inline void random_pencil(int n, unsigned seed, SpMat& K, SpMat& M) {
   std::mt19937 rng(seed);

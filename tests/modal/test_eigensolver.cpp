@@ -159,16 +159,8 @@ BOOST_AUTO_TEST_CASE(repeated_eigenvalues_are_never_missed) {
   // Three identical decoupled chains: every eigenvalue has multiplicity exactly 3, which a
   // single-vector Lanczos run cannot see; the Sturm count forces the deflated reruns.
   const int n = 120, copies = 3;
-  SpMat K1, M1;
-  spring_chain(n, 1e4, 1.0, K1, M1);
-  std::vector<Eigen::Triplet<double>> tk, tm;
-  for (int c = 0; c < copies; ++c) {
-    for (int k = 0; k < K1.outerSize(); ++k)
-      for (SpMat::InnerIterator it(K1, k); it; ++it) tk.emplace_back(c * n + it.row(), c * n + it.col(), it.value());
-    for (int k = 0; k < M1.outerSize(); ++k)
-      for (SpMat::InnerIterator it(M1, k); it; ++it) tm.emplace_back(c * n + it.row(), c * n + it.col(), it.value());
-  }
-  const SpMat K = from_triplets(n * copies, tk), M = from_triplets(n * copies, tm);
+  SpMat K, M;
+  repeated_chains(n, copies, K, M);
   const double fmax = std::sqrt(0.5 * (spring_chain_lambda(n, 1e4, 1.0, 10) + spring_chain_lambda(n, 1e4, 1.0, 11))) / (2 * M_PI);
   EigenOptions o;
   o.fmax_hz = fmax;

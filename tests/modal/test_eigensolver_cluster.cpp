@@ -1,10 +1,13 @@
 // A window holding one tight cluster is resolved whole by shift-invert subspace iteration
 // (modal/src/eigensolver_cluster.cpp): an exactly 100-fold eigenvalue against its closed form,
 // with the same bits for one and two threads, and a band of 40 nearly equal eigenvalues (chains
-// coupled by weak springs) against a dense solve.
+// coupled by weak springs) against a dense solve, and thirty free parts (a 30-fold zero).
+#include <spdlog/spdlog.h>
+
 #include <Eigen/Dense>
 #include <boost/test/unit_test.hpp>
 #include <cmath>
+#include <cstdlib>
 #include <vector>
 
 #include "eigen_test_pencils.hpp"
@@ -16,8 +19,7 @@ using namespace eigen_test;
 namespace {
 
 double orthonormality(const EigenResult& r, const SpMat& M) {
-  const Eigen::MatrixXd G = r.phi.transpose() * (M * r.phi);
-  return (G - Eigen::MatrixXd::Identity(G.rows(), G.cols())).cwiseAbs().maxCoeff();
+  return m_orthonormality_error(r.phi, M);
 }
 
 // `copies` chains of n masses (eigen_test::spring_chain, k = 1e4, m = 1) whose free ends are joined
@@ -41,6 +43,13 @@ void coupled_chains(int n, int copies, double coupling, SpMat& K, SpMat& M) {
 }  // namespace
 
 BOOST_AUTO_TEST_SUITE(eigensolver_cluster)
+
+struct DebugLog {  // WVBI_DEBUG=1: the solver's debug lines (windows, iterations, residuals)
+  DebugLog() {
+    if (std::getenv("WVBI_DEBUG")) spdlog::set_level(spdlog::level::debug);
+  }
+};
+BOOST_GLOBAL_FIXTURE(DebugLog);
 
 BOOST_AUTO_TEST_CASE(a_100_fold_eigenvalue_is_one_invariant_subspace) {
   const int n = 30, copies = 100;
@@ -98,6 +107,45 @@ BOOST_AUTO_TEST_CASE(a_band_of_nearly_equal_eigenvalues_matches_a_dense_solve) {
   BOOST_TEST(err < 1e-9);
   BOOST_TEST(orthonormality(r, M) < 1e-9);
   BOOST_TEST(r.cluster_windows == 1);
+}
+
+BOOST_AUTO_TEST_CASE(thirty_free_parts_give_a_30_fold_zero_eigenvalue) {
+  // Thirty chains with no spring to ground: thirty rigid-body modes (ω² = 0 to rounding) in
+  // the lowest window, and above them thirty copies of each elastic mode.
+  const int n = 25, copies = 30;
+  SpMat K1, M1;
+  spring_chain(n, 1e4, 1.0, K1, M1, false);
+  std::vector<Eigen::Triplet<double>> tk, tm;
+  for (int c = 0; c < copies; ++c)
+    for (int k = 0; k < n; ++k) {
+      for (SpMat::InnerIterator it(K1, k); it; ++it)
+        tk.emplace_back(c * n + it.row(), c * n + it.col(), it.value());
+      for (SpMat::InnerIterator it(M1, k); it; ++it)
+        tm.emplace_back(c * n + it.row(), c * n + it.col(), it.value());
+    }
+  const SpMat K = from_triplets(n * copies, tk), M = from_triplets(n * copies, tm);
+  const Eigen::VectorXd dense = dense_eigenvalues(K, M);
+  EigenOptions o;
+  o.num_modes = 2 * copies;  // the rigid-body cluster and the first elastic one
+  o.threads = 2;
+  const EigenResult r = solve_eigenproblem(K, M, o);
+  BOOST_REQUIRE_EQUAL(r.omega2.size(), 2 * copies);
+  const double scale = dense[dense.size() - 1];
+  double zero = 0, err = 0;
+  for (int i = 0; i < copies; ++i) zero = std::max(zero, std::abs(r.omega2[i]) / scale);
+  for (int i = copies; i < 2 * copies; ++i)
+    err = std::max(err, std::abs(r.omega2[i] - dense[i]) / dense[i]);
+  BOOST_TEST_MESSAGE("30 free parts: max |ω²| of the rigid-body modes "
+                     << zero << " of the largest eigenvalue, max "
+                     << "relative ω² error of the next 30 " << err << ", M-orthonormality "
+                     << orthonormality(r, M) << ", rigid-body modes " << r.rigid_body_modes
+                     << ", cluster windows " << r.cluster_windows << ", block runs "
+                     << r.block_runs);
+  BOOST_TEST(zero < 1e-12);
+  BOOST_TEST(err < 1e-9);
+  BOOST_TEST(orthonormality(r, M) < 1e-9);
+  BOOST_TEST(r.rigid_body_modes == copies);
+  BOOST_TEST(r.cluster_windows == 2);  // the rigid-body cluster too, judged by its own bar
 }
 
 BOOST_AUTO_TEST_SUITE_END()

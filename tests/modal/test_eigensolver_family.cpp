@@ -22,10 +22,7 @@ using namespace eigen_test;
 
 namespace {
 
-double orthonormality(const EigenResult& r, const SpMat& M) {
-  const Eigen::MatrixXd G = r.phi.transpose() * (M * r.phi);
-  return (G - Eigen::MatrixXd::Identity(G.rows(), G.cols())).cwiseAbs().maxCoeff();
-}
+double orthonormality(const EigenResult& r, const SpMat& M) { return m_orthonormality_error(r.phi, M); }
 
 }  // namespace
 
