@@ -314,8 +314,9 @@ ClusterRun solve_cluster(const ShiftedPencil& pencil, const Window& window, cons
       spdlog::debug("eigensolver: residuals stopped falling at {:.2g}: bar raised to {:.2g}", worst,
                     bar);
     }
+    // Stalled: neither more pairs converged nor the residuals down by 4x (twice in a row).
+    stalled = run.converged > best || worst < previous / 4 ? 0 : stalled + 1;
     previous = worst;
-    stalled = run.converged > best ? 0 : stalled + 1;
     best = std::max(best, run.converged);
     if (stalled >= 2) break;
   }

@@ -28,6 +28,7 @@ wvbi_add_test(test_modal_zero_modes LABELS unit SOURCES test_zero_modes.cpp
 target_include_directories(test_modal_zero_modes PRIVATE "${PROJECT_SOURCE_DIR}/bench/modal")
 # A tight cluster resolved whole by subspace iteration (issue 11).
 wvbi_add_test(test_modal_eigensolver_cluster LABELS unit SOURCES test_eigensolver_cluster.cpp LIBS modal)
+target_include_directories(test_modal_eigensolver_cluster PRIVATE "${PROJECT_SOURCE_DIR}/modal/src")
 # The own LDLᵀ factorisation of K − σM against CHOLMOD's on the deck family (issue 11).
 wvbi_add_test(test_modal_ldlt_factor LABELS unit SOURCES test_ldlt_factor.cpp
   "${PROJECT_SOURCE_DIR}/bench/modal/viaduct_generator.cpp" "${PROJECT_SOURCE_DIR}/bench/modal/deck_generator.cpp"

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "eigen_test_pencils.hpp"
+#include "eigensolver_window.hpp"  // private: solve_window() with a deliberately wrong plan
 #include "modal/eigensolver.hpp"
 
 using namespace wvbi::modal;
@@ -146,6 +147,43 @@ BOOST_AUTO_TEST_CASE(thirty_free_parts_give_a_30_fold_zero_eigenvalue) {
   BOOST_TEST(orthonormality(r, M) < 1e-9);
   BOOST_TEST(r.rigid_body_modes == copies);
   BOOST_TEST(r.cluster_windows == 2);  // the rigid-body cluster too, judged by its own bar
+}
+
+BOOST_AUTO_TEST_CASE(a_wrong_plan_costs_time_never_modes) {
+  // The 100-fold window handed to solve_window() with a plan that claims it tight but puts σ
+  // nearer the next 100-fold eigenvalue than this one: the subspace iteration converges to the
+  // wrong cluster (outside the window, never accepted) and stalls, and the block Lanczos runs
+  // behind it must still deliver all 100.
+  const int n = 30, copies = 100;
+  SpMat K, M;
+  repeated_chains(n, copies, K, M);
+  const double ref = spring_chain_lambda(n, 1e4, 1.0, 1),
+               next = spring_chain_lambda(n, 1e4, 1.0, 2);
+  const wvbi::modal::detail::ShiftedPencil pencil(K, M);
+  wvbi::modal::detail::Window w;
+  w.lo = 0.5 * ref;
+  w.hi = 0.5 * (ref + next);
+  w.expected = copies;
+  w.sigma = 0.5 * (w.lo + w.hi);
+  w.cluster.planned = w.cluster.tight = true;
+  w.cluster.hull_lo = w.cluster.hull_hi = ref;
+  w.cluster.sigma = 0.51 * (ref + next);
+  w.cluster.width = 1e-3 * ref;
+  w.cluster.rate_bound = 0.01;  // the lie
+  wvbi::modal::detail::LanczosWorkspace workspace;
+  const auto r = wvbi::modal::detail::solve_window(
+      pencil, w, 1e-10, 7, wvbi::modal::detail::basis_cap(n * copies, 1), workspace, 2);
+  BOOST_REQUIRE_EQUAL(r.pairs.lambda.size(), copies);
+  double err = 0;
+  for (int i = 0; i < copies; ++i) err = std::max(err, std::abs(r.pairs.lambda[i] - ref) / ref);
+  BOOST_TEST_MESSAGE("wrong plan: " << r.cluster_iterations << " subspace steps, then "
+                                    << r.block_runs << " block runs; max relative ω² error " << err
+                                    << ", M-orthonormality "
+                                    << m_orthonormality_error(r.pairs.phi, pencil.M()));
+  BOOST_TEST(!r.cluster_solved);
+  BOOST_TEST(r.block_runs > 0);
+  BOOST_TEST(err < 1e-9);
+  BOOST_TEST(m_orthonormality_error(r.pairs.phi, pencil.M()) < 1e-9);
 }
 
 BOOST_AUTO_TEST_SUITE_END()
