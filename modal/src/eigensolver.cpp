@@ -390,16 +390,49 @@ Eigenpairs gather(std::vector<Eigenpairs>& parts, long long keep, Key key) {
   Eigenpairs out;
   const auto m = static_cast<Eigen::Index>(all.size());
   out.lambda.resize(m);
-  out.phi.resize(parts.empty() ? 0 : parts.front().phi.rows(), m);
-  advise_huge_pages(out.phi);
-  // Part by part, each freed once copied: the peak is the result plus one window, not twice
-  // the result (which matters at 166,000 DOF x 100 modes).
   std::vector<std::vector<std::pair<Eigen::Index, Eigen::Index>>> from(parts.size());
   for (Eigen::Index k = 0; k < m; ++k) {
     const auto& e = all[static_cast<std::size_t>(k)];
     out.lambda[k] = lambda(e);
     from[e.first].emplace_back(e.second, k);
   }
+  // The result is built in the largest part's own storage when it can hold it: a tight
+  // cluster's window can be most of the pairs (249 of 277 on the 250-span viaduct), and a fresh
+  // n x m result beside it was the run's peak (621 MB there). Its columns move in place: the
+  // part's pairs and the result are both ascending, so src → dst is increasing, and columns
+  // moving left (in increasing order) or right (in decreasing order) never overwrite one still
+  // to move. The other parts' columns then fill the remaining places.
+  std::size_t host = parts.size();
+  for (std::size_t p = 0; p < parts.size(); ++p)
+    if (parts[p].phi.cols() >= m && !from[p].empty() &&
+        (host == parts.size() || parts[p].phi.cols() > parts[host].phi.cols()))
+      host = p;
+  if (host < parts.size()) {
+    const auto& moves = from[host];
+    for (std::size_t j = 1; j < moves.size(); ++j)
+      if (moves[j].first <= moves[j - 1].first) host = parts.size();  // not increasing: copy instead
+  }
+  if (host < parts.size()) {
+    Eigen::MatrixXd& phi = parts[host].phi;
+    const auto& moves = from[host];
+    for (const auto& [src, dst] : moves)
+      if (dst < src) phi.col(dst) = phi.col(src);
+    for (auto it = moves.rbegin(); it != moves.rend(); ++it)
+      if (it->second > it->first) phi.col(it->second) = phi.col(it->first);
+    for (std::size_t p = 0; p < parts.size(); ++p) {
+      if (p == host) continue;
+      for (const auto& [src, dst] : from[p]) phi.col(dst) = parts[p].phi.col(src);
+      parts[p] = Eigenpairs();
+    }
+    phi.conservativeResize(phi.rows(), m);  // shrinks in place (realloc of the same block)
+    out.phi = std::move(phi);
+    parts[host] = Eigenpairs();
+    return out;
+  }
+  out.phi.resize(parts.empty() ? 0 : parts.front().phi.rows(), m);
+  advise_huge_pages(out.phi);
+  // Part by part, each freed once copied: the peak is the result plus one window, not twice
+  // the result (which matters at 166,000 DOF x 100 modes).
   for (std::size_t p = 0; p < parts.size(); ++p) {
     for (const auto& [src, dst] : from[p]) out.phi.col(dst) = parts[p].phi.col(src);
     parts[p] = Eigenpairs();

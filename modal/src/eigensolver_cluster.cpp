@@ -28,10 +28,10 @@ using Eigen::VectorXd;
 constexpr double kMaxRate = 0.05;  // not tried above: the block Lanczos path is better there
 constexpr int kMaxIterations = 8;  // Rayleigh–Ritz steps at most
 constexpr Index kSolveChunk = 8;   // columns per interleaved solve (ShiftedFactor's widest)
-constexpr Index kGramChunk = 12;   // columns per M X, K X product block of the Rayleigh–Ritz
+constexpr Index kGramChunk = 8;    // columns per M X, K X product block of the Rayleigh–Ritz
 // Columns of one worker's buffer: the Rayleigh–Ritz's [M X_c, K X_c], or a checking pass's
-// M X, C X and K X chunks.
-constexpr Index kBufferColumns = std::max(2 * kGramChunk, 3 * kSolveChunk);
+// M X (then C X, solved in place) and K X chunks: 21 MB at 166,000 DOF.
+constexpr Index kBufferColumns = std::max(2 * kGramChunk, 2 * kSolveChunk);
 // The Gram matrix of a basis whose Ritz vectors are accepted: condition ≤ 1e4 keeps them
 // M-orthonormal to ~1e-12. The first basis (random vectors through C twice) can be worse.
 constexpr double kMaxGramCondition = 1e4;
@@ -188,10 +188,9 @@ long long check_and_step(const ShiftedPencil& pencil, const ShiftedFactor& facto
   parallel_for(chunks, threads, [&](std::size_t q, std::size_t worker) {
     const Index c0 = static_cast<Index>(q) * kSolveChunk, w = std::min(kSolveChunk, e - c0);
     ChunkScratch& s = ws[worker];
-    auto a = s.slice(n, 0, w), b = s.slice(n, kSolveChunk, w), k = s.slice(n, 2 * kSolveChunk, w);
+    auto a = s.slice(n, 0, w), k = s.slice(n, kSolveChunk, w);
     pencil.M_times(X.col(c0).data(), n, a.data(), n, static_cast<int>(w), s.products);
     pencil.K_times(X.col(c0).data(), n, k.data(), n, static_cast<int>(w), s.products);
-    factor.solve_block(a.data(), n, b.data(), n, static_cast<int>(w), s.solve);  // b = C x
     for (Index c = 0; c < w; ++c) {
       const double l = lambda[c0 + c];
       const double r = (k.col(c) - l * a.col(c)).norm();
@@ -203,11 +202,12 @@ long long check_and_step(const ShiftedPencil& pencil, const ShiftedFactor& facto
       const double res = r / (k.col(c).norm() + std::abs(l) * a.col(c).norm());
       const bool good = rigid ? r <= 1e-11 * k_scale * X.col(c0 + c).norm() : res <= tol;
       residual[static_cast<std::size_t>(c0 + c)] = inside && !rigid ? res : 0.0;
-      if (accept && good && inside)
-        converged[static_cast<std::size_t>(c0 + c)] = 1;
-      else
-        X.col(c0 + c) = b.col(c) * (l - factor.sigma());
+      converged[static_cast<std::size_t>(c0 + c)] = accept && good && inside;
     }
+    factor.solve_block(a.data(), n, a.data(), n, static_cast<int>(w), s.solve);  // C x, in place
+    for (Index c = 0; c < w; ++c)
+      if (!converged[static_cast<std::size_t>(c0 + c)])
+        X.col(c0 + c) = a.col(c) * (lambda[c0 + c] - factor.sigma());
   });
   worst = *std::max_element(residual.begin(), residual.end());
   return std::count(converged.begin(), converged.end(), 1);
