@@ -149,6 +149,44 @@ BOOST_AUTO_TEST_CASE(thirty_free_parts_give_a_30_fold_zero_eigenvalue) {
   BOOST_TEST(r.cluster_windows == 2);  // the rigid-body cluster too, judged by its own bar
 }
 
+BOOST_AUTO_TEST_CASE(the_result_is_built_in_the_cluster_window_storage) {
+  // One softer chain below 100 identical ones: its lowest mode (half the cluster's ω²) comes
+  // from another window and goes first, so the cluster's columns move right inside their own
+  // storage, which becomes the result (gather's in-place path). A misplaced column would pair
+  // an eigenvalue with another's vector: the residuals and M-orthonormality would show it.
+  const int n = 30, copies = 100;
+  SpMat Kc, Mc, Ks, Ms;
+  repeated_chains(n, copies, Kc, Mc);
+  spring_chain(n, 0.5e4, 1.0, Ks, Ms);
+  std::vector<Eigen::Triplet<double>> tk, tm;
+  const auto put = [](const SpMat& A, int offset, std::vector<Eigen::Triplet<double>>& t) {
+    for (int k = 0; k < A.outerSize(); ++k)
+      for (SpMat::InnerIterator it(A, k); it; ++it)
+        t.emplace_back(offset + it.row(), offset + it.col(), it.value());
+  };
+  put(Ks, 0, tk);
+  put(Ms, 0, tm);
+  put(Kc, n, tk);
+  put(Mc, n, tm);
+  const SpMat K = from_triplets(n * (copies + 1), tk), M = from_triplets(n * (copies + 1), tm);
+  EigenOptions o;
+  o.num_modes = 60;  // the soft mode and 59 of the cluster (which is computed whole)
+  o.threads = 2;
+  const EigenResult r = solve_eigenproblem(K, M, o);
+  BOOST_REQUIRE_EQUAL(r.omega2.size(), 60);
+  const double soft = spring_chain_lambda(n, 0.5e4, 1.0, 1),
+               ref = spring_chain_lambda(n, 1e4, 1.0, 1);
+  double err = std::abs(r.omega2[0] - soft) / soft;
+  for (int i = 1; i < 60; ++i) err = std::max(err, std::abs(r.omega2[i] - ref) / ref);
+  BOOST_TEST_MESSAGE("soft mode + 59 of a 100-fold cluster: max relative ω² error "
+                     << err << ", residual " << r.max_relative_residual << ", M-orthonormality "
+                     << orthonormality(r, M) << ", cluster windows " << r.cluster_windows);
+  BOOST_TEST(err < 1e-9);
+  BOOST_TEST(r.max_relative_residual < 1e-8);
+  BOOST_TEST(orthonormality(r, M) < 1e-9);
+  BOOST_TEST(r.cluster_windows == 1);
+}
+
 BOOST_AUTO_TEST_CASE(a_wrong_plan_costs_time_never_modes) {
   // The 100-fold window handed to solve_window() with a plan that claims it tight but puts σ
   // nearer the next 100-fold eigenvalue than this one: the subspace iteration converges to the
