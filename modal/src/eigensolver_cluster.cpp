@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <chrono>
@@ -135,28 +136,59 @@ bool apply(const ShiftedPencil& pencil, const ShiftedFactor& factor, MatrixXd& X
   return std::all_of(ok.begin(), ok.end(), [](char v) { return v != 0; });
 }
 
+// XᵀMX, and XᵀKX if `GK` is given, by column chunks of [M X_c, K X_c] against the whole X:
+// each entry is one product of fixed shape whoever computes it, so the matrices do not depend
+// on the threads. Rows c0.. only: both are symmetric, the rows above come from earlier chunks.
+void gram_matrices(const ShiftedPencil& pencil, const MatrixXd& X, int threads, Workspace& ws,
+                   MatrixXd& GM, MatrixXd* GK) {
+  const Index n = X.rows(), e = X.cols();
+  const Index per = GK ? 2 : 1;
+  GM.resize(e, e);
+  if (GK) GK->resize(e, e);
+  const auto chunks = static_cast<std::size_t>((e + kGramChunk - 1) / kGramChunk);
+  parallel_for(chunks, threads, [&](std::size_t q, std::size_t worker) {
+    const Index c0 = static_cast<Index>(q) * kGramChunk, w = std::min(kGramChunk, e - c0);
+    ChunkScratch& s = ws[worker];
+    auto a = s.slice(n, 0, per * w);
+    pencil.M_times(X.col(c0).data(), n, a.data(), n, static_cast<int>(w), s.products);
+    if (GK)
+      pencil.K_times(X.col(c0).data(), n, a.col(w).data(), n, static_cast<int>(w), s.products);
+    s.product.noalias() = X.rightCols(e - c0).transpose() * a;
+    GM.block(c0, c0, e - c0, w) = s.product.leftCols(w);
+    if (GK) GK->block(c0, c0, e - c0, w) = s.product.rightCols(w);
+  });
+  GM.triangularView<Eigen::StrictlyUpper>() = GM.transpose();
+  if (GK) GK->triangularView<Eigen::StrictlyUpper>() = GK->transpose();
+}
+
+// X ← X R⁻¹ with RᵀR = XᵀMX (Cholesky QR in the M inner product), by fixed 512-row blocks:
+// the first iterate, random columns through C twice, made well conditioned for what follows at
+// half the cost of a Rayleigh–Ritz (whose Ritz pairs would not be accepted there anyway: that
+// Gram matrix has a condition of ~1e5). False if XᵀMX is not positive definite.
+bool m_orthonormalise(const ShiftedPencil& pencil, MatrixXd& X, int threads, Workspace& ws) {
+  MatrixXd GM;
+  gram_matrices(pencil, X, threads, ws, GM, nullptr);
+  if (!GM.allFinite()) return false;
+  const Eigen::LLT<MatrixXd> llt(GM);
+  if (llt.info() != Eigen::Success) return false;
+  const MatrixXd R = llt.matrixU();
+  constexpr Index rows = 512;
+  const auto blocks = static_cast<std::size_t>((X.rows() + rows - 1) / rows);
+  parallel_for(blocks, threads, [&](std::size_t b) {
+    const Index r0 = static_cast<Index>(b) * rows;
+    auto block = X.middleRows(r0, std::min(rows, X.rows() - r0));
+    R.triangularView<Eigen::Upper>().solveInPlace<Eigen::OnTheRight>(block);
+  });
+  return X.allFinite();
+}
+
 // Rayleigh–Ritz of (K, M) on span(X): X becomes its Ritz vectors (M-orthonormal), `lambda`
 // their values ascending. Returns the condition number of Xᵀ M X (infinite on failure).
 double rayleigh_ritz(const ShiftedPencil& pencil, MatrixXd& X, VectorXd& lambda, int threads,
                      Workspace& ws) {
-  const Index n = X.rows(), e = X.cols();
-  MatrixXd GM(e, e), GK(e, e);
-  const auto chunks = static_cast<std::size_t>((e + kGramChunk - 1) / kGramChunk);
-  // Column chunks of [M X_c, K X_c] against the whole X: each entry is one product of fixed
-  // shape whoever computes it, so the matrices do not depend on the threads.
-  parallel_for(chunks, threads, [&](std::size_t q, std::size_t worker) {
-    const Index c0 = static_cast<Index>(q) * kGramChunk, w = std::min(kGramChunk, e - c0);
-    ChunkScratch& s = ws[worker];
-    auto a = s.slice(n, 0, 2 * w);
-    pencil.M_times(X.col(c0).data(), n, a.data(), n, static_cast<int>(w), s.products);
-    pencil.K_times(X.col(c0).data(), n, a.col(w).data(), n, static_cast<int>(w), s.products);
-    // Rows c0.. only: both matrices are symmetric, the rows above come from the chunks before.
-    s.product.noalias() = X.rightCols(e - c0).transpose() * a;
-    GM.block(c0, c0, e - c0, w) = s.product.leftCols(w);
-    GK.block(c0, c0, e - c0, w) = s.product.rightCols(w);
-  });
-  GM.triangularView<Eigen::StrictlyUpper>() = GM.transpose();
-  GK.triangularView<Eigen::StrictlyUpper>() = GK.transpose();
+  const Index e = X.cols();
+  MatrixXd GM, GK;
+  gram_matrices(pencil, X, threads, ws, GM, &GK);
   if (!GM.allFinite() || !GK.allFinite()) return std::numeric_limits<double>::infinity();
   const Eigen::SelfAdjointEigenSolver<MatrixXd> gram(GM, Eigen::EigenvaluesOnly);
   const double smallest = gram.eigenvalues()[0], largest = gram.eigenvalues()[e - 1];
@@ -291,7 +323,12 @@ ClusterRun solve_cluster(const ShiftedPencil& pencil, const Window& window, cons
   // ε max|λ_K| ‖x‖); never beyond kFloorBar, the bar every Lanczos pair must pass (drop_ghosts).
   double bar = kResidualPerTolerance * tolerance,
          previous = std::numeric_limits<double>::infinity();
-  bool ok = apply(pencil, *factor, phi, threads, ws) && apply(pencil, *factor, phi, threads, ws);
+  // Random columns through C twice, M-orthonormalised, once more through C: the first
+  // Rayleigh–Ritz then sees the outside content reduced by r³ (until 2026-12-25 14:00 a
+  // Rayleigh–Ritz took the place of the orthonormalisation, at twice its cost, and its pairs
+  // never passed).
+  bool ok = apply(pencil, *factor, phi, threads, ws) && apply(pencil, *factor, phi, threads, ws) &&
+            m_orthonormalise(pencil, phi, threads, ws) && apply(pencil, *factor, phi, threads, ws);
   while (ok && run.iterations < kMaxIterations) {
     ++run.iterations;
     const double condition = rayleigh_ritz(pencil, phi, lambda, threads, ws);
