@@ -324,7 +324,7 @@ ClusterRun solve_cluster(const ShiftedPencil& pencil, const Window& window, cons
   double bar = kResidualPerTolerance * tolerance,
          previous = std::numeric_limits<double>::infinity();
   // Random columns through C twice, M-orthonormalised, once more through C: the first
-  // Rayleigh–Ritz then sees the outside content reduced by r³ (until 2026-12-25 14:00 a
+  // Rayleigh–Ritz then sees the outside content reduced by r³ (until 2026-12-25 06:40 UTC a
   // Rayleigh–Ritz took the place of the orthonormalisation, at twice its cost, and its pairs
   // never passed).
   bool ok = apply(pencil, *factor, phi, threads, ws) && apply(pencil, *factor, phi, threads, ws) &&
