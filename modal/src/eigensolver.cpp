@@ -169,6 +169,7 @@ struct Solver {
       result.max_block_size = std::max(result.max_block_size, out[i].max_block);
       result.new_shifts += out[i].new_shifts;
       result.cluster_windows += out[i].cluster_solved ? 1 : 0;
+      result.cluster_fallbacks += !out[i].cluster_solved && out[i].cluster_iterations > 0 ? 1 : 0;
       result.cluster_iterations += out[i].cluster_iterations;
       if (out[i].nudged_sigma) ++result.near_singular_shifts;
     }
@@ -410,7 +411,8 @@ Eigenpairs gather(std::vector<Eigenpairs>& parts, long long keep, Key key) {
   if (host < parts.size()) {
     const auto& moves = from[host];
     for (std::size_t j = 1; j < moves.size(); ++j)
-      if (moves[j].first <= moves[j - 1].first) host = parts.size();  // not increasing: copy instead
+      if (moves[j].first <= moves[j - 1].first)
+        host = parts.size();  // not increasing: copy instead
   }
   if (host < parts.size()) {
     Eigen::MatrixXd& phi = parts[host].phi;
@@ -548,6 +550,12 @@ EigenResult solve_eigenproblem(const SpMat& K, const SpMat& M, const EigenOption
                     "subspace iteration "
                     "({} Rayleigh–Ritz step(s) in all)",
                     result.cluster_windows, result.cluster_iterations));
+  if (result.cluster_fallbacks > 0)
+    result.notes.push_back(
+        fmt::format("subspace iteration left {} tight cluster window(s) short of the Sturm count; "
+                    "block Lanczos "
+                    "runs completed them (slower, as complete)",
+                    result.cluster_fallbacks));
   if (result.near_singular_shifts > 0)
     result.notes.push_back(
         fmt::format("{} shift(s) fell within rounding of an eigenvalue and were moved slightly",

@@ -80,6 +80,7 @@ struct EigenResult {
   int new_shifts = 0;               // sub-windows with their own shift inside such windows
   int cluster_windows = 0;          // windows of a tight cluster resolved whole by subspace iteration
   int cluster_iterations = 0;       // their Rayleigh–Ritz steps (also counted when it fell short)
+  int cluster_fallbacks = 0;        // tight windows it left short, completed by block Lanczos runs
   // Returned modes with |ω²| ≤ 1e-12 · mean(K_ii/M_ii): rigid-body modes or mechanisms (which
   // ones, and where, is modal::diagnose_zero_modes's job: it knows the nodes).
   int rigid_body_modes = 0;
