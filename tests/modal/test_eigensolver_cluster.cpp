@@ -187,6 +187,40 @@ BOOST_AUTO_TEST_CASE(the_result_is_built_in_the_cluster_window_storage) {
   BOOST_TEST(r.cluster_windows == 1);
 }
 
+BOOST_AUTO_TEST_CASE(identical_cantilevers_with_consistent_mass_match_a_dense_solve) {
+  // 40 identical clamped 3-D beams with consistent (non-diagonal) mass: every eigenvalue
+  // 40-fold, and the Gram matrices and residuals go through a sparse M, not a scaling.
+  const int elements = 12, copies = 40;
+  SpMat K1, M1;
+  euler_beam_3d(elements, BeamProps{}, K1, M1, true);
+  const int n = static_cast<int>(K1.rows());
+  std::vector<Eigen::Triplet<double>> tk, tm;
+  for (int c = 0; c < copies; ++c)
+    for (int k = 0; k < n; ++k) {
+      for (SpMat::InnerIterator it(K1, k); it; ++it)
+        tk.emplace_back(c * n + it.row(), c * n + it.col(), it.value());
+      for (SpMat::InnerIterator it(M1, k); it; ++it)
+        tm.emplace_back(c * n + it.row(), c * n + it.col(), it.value());
+    }
+  const SpMat K = from_triplets(n * copies, tk), M = from_triplets(n * copies, tm);
+  const Eigen::VectorXd one = dense_eigenvalues(K1, M1);
+  EigenOptions o;
+  o.num_modes = 4 * copies;  // the four lowest eigenvalues of one beam, each 40-fold
+  o.threads = 2;
+  const EigenResult r = solve_eigenproblem(K, M, o);
+  BOOST_REQUIRE_GE(r.omega2.size(), 4 * copies);
+  double err = 0;
+  for (int i = 0; i < 4 * copies; ++i)
+    err = std::max(err, std::abs(r.omega2[i] - one[i / copies]) / one[i / copies]);
+  BOOST_TEST_MESSAGE("40 identical cantilevers, consistent mass: max relative ω² error "
+                     << err << ", residual " << r.max_relative_residual << ", M-orthonormality "
+                     << orthonormality(r, M) << ", cluster windows " << r.cluster_windows
+                     << ", block runs " << r.block_runs);
+  BOOST_TEST(err < 1e-9);
+  BOOST_TEST(orthonormality(r, M) < 1e-9);
+  BOOST_TEST(r.cluster_windows >= 1);
+}
+
 BOOST_AUTO_TEST_CASE(a_wrong_plan_costs_time_never_modes) {
   // The 100-fold window handed to solve_window() with a plan that claims it tight but puts σ
   // nearer the next 100-fold eigenvalue than this one: the subspace iteration converges to the
