@@ -123,16 +123,16 @@ struct Solver {
     // the other workers idle); results stay in window order and each window's seed is its
     // index, so nothing depends on the order or the thread count.
     const auto t0 = Clock::now();
-    std::vector<std::size_t> small, clusters;
+    std::vector<std::size_t> large;  // more than kClusterWindow: planned first
     for (std::size_t i = 0; i < windows.size(); ++i)
-      if (windows[i].expected > kClusterWindow) clusters.push_back(i);
-    parallel_for(clusters.size(), options.threads, [&](std::size_t k) {
-      windows[clusters[k]].cluster = plan_cluster(pencil, windows[clusters[k]]);
+      if (windows[i].expected > kClusterWindow) large.push_back(i);
+    parallel_for(large.size(), options.threads, [&](std::size_t k) {
+      windows[large[k]].cluster = plan_cluster(pencil, windows[large[k]]);
     });
-    clusters.clear();
+    std::vector<std::size_t> others, tight;
     for (std::size_t i = 0; i < windows.size(); ++i)
-      (windows[i].cluster.tight ? clusters : small).push_back(i);
-    for (std::vector<std::size_t>* phase : {&small, &clusters}) {
+      (windows[i].cluster.tight ? tight : others).push_back(i);
+    for (std::vector<std::size_t>* phase : {&others, &tight}) {
       std::vector<std::size_t>& order = *phase;
       std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
         return windows[a].expected > windows[b].expected;
@@ -264,8 +264,8 @@ struct Solver {
     const auto t0 = Clock::now();
     const double scale = pencil.diagonal_scale();
     const double zero_level = 1e-11 * scale;  // the rigid-body rounding cloud: no bound inside it
-    const int points =
-        3;  // per round, counted in parallel; fixed, so the bound never depends on the threads
+    // Per round, counted in parallel; fixed, so the bound never depends on the threads.
+    const int points = 3;
     // The largest point known to have fewer than N below it (-inf: none), and the smallest
     // known to have at least N, with its count (at the Sturm count's own, possibly nudged σ).
     double under = -inf, hi = 1e-8 * scale;
@@ -307,12 +307,12 @@ struct Solver {
     if (at_hi.below < N) {
       under = hi;
       for (int step = 0; at_hi.below < N; ++step) {
-        if (step > 60)  // σ has grown by 4^180: the count no longer grows, every finite eigenvalue
-                        // is below
+        // σ has grown by 4^180: the count no longer grows, every finite eigenvalue is below.
+        if (step > 60)
           throw std::runtime_error(
               fmt::format("eigensolver: {} modes asked for, but the model has only {} finite "
-                          "eigenvalues (its other free "
-                          "DOFs carry no mass, e.g. massless rotations): at most {} modes",
+                          "eigenvalues (its other free DOFs carry no mass, e.g. massless "
+                          "rotations): at most {} modes",
                           N, below_under, below_under));
         std::vector<double> xs;
         for (int k = 1; k <= points; ++k) xs.push_back(under * std::pow(4.0, k));
@@ -538,8 +538,7 @@ EigenResult solve_eigenproblem(const SpMat& K, const SpMat& M, const EigenOption
   if (result.block_runs > 0)
     result.notes.push_back(fmt::format(
         "{} block Lanczos run(s) (block size up to {}) resolved repeated or clustered eigenvalues "
-        "a "
-        "single-vector run had left short of the Sturm count{}",
+        "a single-vector run had left short of the Sturm count{}",
         result.block_runs, result.max_block_size,
         result.new_shifts > 0
             ? fmt::format(", with {} new shift(s) inside those windows", result.new_shifts)
@@ -547,14 +546,12 @@ EigenResult solve_eigenproblem(const SpMat& K, const SpMat& M, const EigenOption
   if (result.cluster_windows > 0)
     result.notes.push_back(
         fmt::format("{} window(s) holding a tight cluster were resolved whole by shift-invert "
-                    "subspace iteration "
-                    "({} Rayleigh–Ritz step(s) in all)",
+                    "subspace iteration ({} Rayleigh–Ritz step(s) in all)",
                     result.cluster_windows, result.cluster_iterations));
   if (result.cluster_fallbacks > 0)
     result.notes.push_back(
         fmt::format("subspace iteration left {} tight cluster window(s) short of the Sturm count; "
-                    "block Lanczos "
-                    "runs completed them (slower, as complete)",
+                    "block Lanczos runs completed them (slower, as complete)",
                     result.cluster_fallbacks));
   if (result.near_singular_shifts > 0)
     result.notes.push_back(

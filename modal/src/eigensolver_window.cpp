@@ -8,7 +8,6 @@
 #include <cmath>
 #include <memory>
 #include <numeric>
-#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -105,11 +104,6 @@ WindowResult solve_window(const ShiftedPencil& pencil, const Window& window, dou
   auto t0 = std::chrono::steady_clock::now();
   const double width = std::isfinite(window.lo) ? window.hi - window.lo : std::abs(window.hi);
   Found found(pencil.size(), window.expected);
-  std::optional<long long> count_lo;  // Sturm count at window.lo, once needed
-  const auto sturm_lo = [&] {
-    if (!count_lo) count_lo = std::isfinite(window.lo) ? sturm_count(pencil, window.lo).below : 0;
-    return *count_lo;
-  };
 
   // 0. A window that slicing could not cut below kClusterWindow eigenvalues is a cluster: if it
   //    is tight against its gaps, subspace iteration resolves it whole (eigensolver_cluster.hpp);
@@ -190,9 +184,8 @@ WindowResult solve_window(const ShiftedPencil& pencil, const Window& window, dou
       const long long before = found.count();
       found.add(run, window.lo, window.hi);
       spdlog::debug(
-          "eigensolver: window [{}, {}) block run (b = {}, basis {}, σ = {}): {} of {} found ({} "
-          "solves, "
-          "{:.3f} s)",
+          "eigensolver: window [{}, {}) block run (b = {}, basis {}, σ = {}): {} of {} found "
+          "({} solves, {:.3f} s)",
           show_hz(lo), show_hz(hi), b.block, b.max_basis, show_hz(f.sigma()), run.lambda.size(),
           missing, run.operator_applications, seconds_since(t_run));
       return found.count() - before;
@@ -223,7 +216,8 @@ WindowResult solve_window(const ShiftedPencil& pencil, const Window& window, dou
         double lo, hi;
         long long count_lo, count_hi;  // Sturm counts at lo and hi
       };
-      const long long count_lo = sturm_lo();
+      const long long count_lo =
+          std::isfinite(window.lo) ? sturm_count(pencil, window.lo).below : 0;
       std::vector<Piece> todo{{window.lo, window.hi, count_lo, count_lo + window.expected}};
       const auto finite_lo = [&](const Piece& p) {
         return std::isfinite(p.lo) ? p.lo : std::min(window.sigma, p.hi) - std::max(width, 1e-300);

@@ -40,19 +40,24 @@ inline double spring_chain_lambda(int n, double k, double m, int j) {
   return 4.0 * k / m * s * s;
 }
 
+// The block-diagonal matrix of `blocks` in order (uncoupled parts of one model).
+inline SpMat block_diagonal(const std::vector<SpMat>& blocks) {
+  std::vector<Eigen::Triplet<double>> t;
+  int offset = 0;
+  for (const SpMat& A : blocks) {
+    for (int k = 0; k < A.outerSize(); ++k)
+      for (SpMat::InnerIterator it(A, k); it; ++it) t.emplace_back(offset + it.row(), offset + it.col(), it.value());
+    offset += static_cast<int>(A.rows());
+  }
+  return from_triplets(offset, t);
+}
+
 // `copies` identical uncoupled spring chains: every eigenvalue exactly `copies`-fold.
 inline void repeated_chains(int n, int copies, SpMat& K, SpMat& M) {
   SpMat K1, M1;
   spring_chain(n, 1e4, 1.0, K1, M1);
-  std::vector<Eigen::Triplet<double>> tk, tm;
-  for (int c = 0; c < copies; ++c) {
-    for (int k = 0; k < K1.outerSize(); ++k)
-      for (SpMat::InnerIterator it(K1, k); it; ++it) tk.emplace_back(c * n + it.row(), c * n + it.col(), it.value());
-    for (int k = 0; k < M1.outerSize(); ++k)
-      for (SpMat::InnerIterator it(M1, k); it; ++it) tm.emplace_back(c * n + it.row(), c * n + it.col(), it.value());
-  }
-  K = from_triplets(n * copies, tk);
-  M = from_triplets(n * copies, tm);
+  K = block_diagonal(std::vector<SpMat>(static_cast<std::size_t>(copies), K1));
+  M = block_diagonal(std::vector<SpMat>(static_cast<std::size_t>(copies), M1));
 }
 
 // max |ΦᵀMΦ − I|: how far the columns of phi are from M-orthonormal.

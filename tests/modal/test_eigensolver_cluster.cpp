@@ -116,15 +116,8 @@ BOOST_AUTO_TEST_CASE(thirty_free_parts_give_a_30_fold_zero_eigenvalue) {
   const int n = 25, copies = 30;
   SpMat K1, M1;
   spring_chain(n, 1e4, 1.0, K1, M1, false);
-  std::vector<Eigen::Triplet<double>> tk, tm;
-  for (int c = 0; c < copies; ++c)
-    for (int k = 0; k < n; ++k) {
-      for (SpMat::InnerIterator it(K1, k); it; ++it)
-        tk.emplace_back(c * n + it.row(), c * n + it.col(), it.value());
-      for (SpMat::InnerIterator it(M1, k); it; ++it)
-        tm.emplace_back(c * n + it.row(), c * n + it.col(), it.value());
-    }
-  const SpMat K = from_triplets(n * copies, tk), M = from_triplets(n * copies, tm);
+  const SpMat K = block_diagonal(std::vector<SpMat>(copies, K1));
+  const SpMat M = block_diagonal(std::vector<SpMat>(copies, M1));
   const Eigen::VectorXd dense = dense_eigenvalues(K, M);
   EigenOptions o;
   o.num_modes = 2 * copies;  // the rigid-body cluster and the first elastic one
@@ -158,17 +151,7 @@ BOOST_AUTO_TEST_CASE(the_result_is_built_in_the_cluster_window_storage) {
   SpMat Kc, Mc, Ks, Ms;
   repeated_chains(n, copies, Kc, Mc);
   spring_chain(n, 0.5e4, 1.0, Ks, Ms);
-  std::vector<Eigen::Triplet<double>> tk, tm;
-  const auto put = [](const SpMat& A, int offset, std::vector<Eigen::Triplet<double>>& t) {
-    for (int k = 0; k < A.outerSize(); ++k)
-      for (SpMat::InnerIterator it(A, k); it; ++it)
-        t.emplace_back(offset + it.row(), offset + it.col(), it.value());
-  };
-  put(Ks, 0, tk);
-  put(Ms, 0, tm);
-  put(Kc, n, tk);
-  put(Mc, n, tm);
-  const SpMat K = from_triplets(n * (copies + 1), tk), M = from_triplets(n * (copies + 1), tm);
+  const SpMat K = block_diagonal({Ks, Kc}), M = block_diagonal({Ms, Mc});
   EigenOptions o;
   o.num_modes = 60;  // the soft mode and 59 of the cluster (which is computed whole)
   o.threads = 2;
@@ -193,16 +176,8 @@ BOOST_AUTO_TEST_CASE(identical_cantilevers_with_consistent_mass_match_a_dense_so
   const int elements = 12, copies = 40;
   SpMat K1, M1;
   euler_beam_3d(elements, BeamProps{}, K1, M1, true);
-  const int n = static_cast<int>(K1.rows());
-  std::vector<Eigen::Triplet<double>> tk, tm;
-  for (int c = 0; c < copies; ++c)
-    for (int k = 0; k < n; ++k) {
-      for (SpMat::InnerIterator it(K1, k); it; ++it)
-        tk.emplace_back(c * n + it.row(), c * n + it.col(), it.value());
-      for (SpMat::InnerIterator it(M1, k); it; ++it)
-        tm.emplace_back(c * n + it.row(), c * n + it.col(), it.value());
-    }
-  const SpMat K = from_triplets(n * copies, tk), M = from_triplets(n * copies, tm);
+  const SpMat K = block_diagonal(std::vector<SpMat>(copies, K1));
+  const SpMat M = block_diagonal(std::vector<SpMat>(copies, M1));
   const Eigen::VectorXd one = dense_eigenvalues(K1, M1);
   EigenOptions o;
   o.num_modes = 4 * copies;  // the four lowest eigenvalues of one beam, each 40-fold
